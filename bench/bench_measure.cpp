@@ -32,7 +32,7 @@ Snapshot paper_system() {
 
 void BM_CorrelationPass(benchmark::State& state) {
   const Snapshot s = paper_system();
-  grangas::MeasureConfig cfg;
+  grangas::measure::MeasureParams cfg;
   cfg.threads = int(state.range(0));
   grangas::measure::CorrelationPass pass(cfg, s.box_length);
   for (auto _ : state) {
@@ -53,7 +53,7 @@ BENCHMARK(BM_CorrelationPass)
 // f~, Sonine by Eq. 20 / 21 / histogram.
 void BM_DistributionPass(benchmark::State& state) {
   const Snapshot s = paper_system();
-  grangas::MeasureConfig cfg;
+  grangas::measure::MeasureParams cfg;
   cfg.correlations = false;
   grangas::measure::Sampler sampler(cfg, s.box_length);
   for (auto _ : state) sampler.add(s);
@@ -63,7 +63,7 @@ BENCHMARK(BM_DistributionPass)->Unit(benchmark::kMillisecond)->UseRealTime();
 // The full Sampler::add with correlations on, as the run driver calls it.
 void BM_SamplerAdd(benchmark::State& state) {
   const Snapshot s = paper_system();
-  grangas::MeasureConfig cfg;
+  grangas::measure::MeasureParams cfg;
   grangas::measure::Sampler sampler(cfg, s.box_length);
   for (auto _ : state) sampler.add(s);
 }

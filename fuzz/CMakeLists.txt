@@ -21,7 +21,8 @@ add_link_options(-fsanitize=address,undefined)
 # What the targets parse: the config reader, the sweep file and the checkpoint format.
 add_library(fuzz_parsers STATIC
   ${SRC}/io/config.cpp ${SRC}/io/config_checks.cpp ${SRC}/io/config_json.cpp
-  ${SRC}/io/config_reader.cpp ${SRC}/io/config_tables.cpp ${SRC}/io/config_toml.cpp
+  ${SRC}/io/config_reader.cpp ${SRC}/io/config_schema.cpp ${SRC}/io/config_tables.cpp
+  ${SRC}/io/config_toml.cpp
   ${SRC}/io/atomic_file.cpp ${SRC}/sweep/sweep_spec.cpp ${SRC}/run/checkpoint.cpp)
 target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(fuzz_parsers PUBLIC ${SRC})

@@ -7,6 +7,7 @@ set(GRANGAS_IO_SOURCES
   config_checks.cpp
   config_json.cpp
   config_reader.cpp
+  config_schema.cpp
   config_tables.cpp
   config_toml.cpp
   progress.cpp

@@ -1,8 +1,8 @@
 // io/config.cpp — parse_config / load_config_file: TOML text + overrides -> resolved Config.
 //
 // Order: parse the TOML (syntax errors carry line and column), merge each
-// `--set table.key=value` into the document, read every table (types and
-// single-key ranges), then resolve and check the values that couple keys.
+// `--set table.key=value` into the document, read every table by the schema (types and
+// single-key ranges, io/config_schema.hpp), then resolve and check the values that couple keys.
 #include "io/config.hpp"
 
 #include <fmt/format.h>
@@ -19,15 +19,23 @@
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
 #include "io/config_reader.hpp"
+#include "io/config_schema.hpp"
 #include "io/config_tables.hpp"
 
 namespace grangas {
 
 namespace {
 
-using config_detail::kMaxParticles;
-using config_detail::kMinBoxLength;
-using config_detail::kTableNames;
+using config_detail::GivenKeys;
+using config_schema::kMaxParticles;
+using config_schema::kMinBoxLength;
+
+// Which of the trio N, nu, L the document gave explicitly (nullopt = absent).
+struct SystemGiven {
+  std::optional<int64_t> n_particles;
+  std::optional<double> volume_fraction;
+  std::optional<double> box_length;
+};
 
 std::string one_line(std::string_view text) {
   std::string out(text);
@@ -75,7 +83,8 @@ void apply_override(toml::table& root, std::string_view item) {
   }
   const std::string table(path.substr(0, dot));
   const std::string key(path.substr(dot + 1));
-  if (std::find(std::begin(kTableNames), std::end(kTableNames), table) == std::end(kTableNames)) {
+  const std::vector<std::string> tables = config_schema::table_names();
+  if (std::find(tables.begin(), tables.end(), table) == tables.end()) {
     config_detail::check_top_level(toml::table{{table, toml::table{}}});  // throws: unknown table
   }
   if (!root.contains(table)) root.insert(table, toml::table{});
@@ -87,7 +96,7 @@ void apply_override(toml::table& root, std::string_view item) {
 
 // Any two of (N, nu, L) fix the third; a lone one is completed from the defaults,
 // keeping the default volume fraction when N or L is given.
-void resolve_system(const config_detail::SystemGiven& g, SystemConfig& s) {
+void resolve_system(const SystemGiven& g, SystemConfig& s) {
   const SystemConfig defaults;
   constexpr double kPi = std::numbers::pi;
   auto n_from = [&](double nu, double l, const std::string& origin) {
@@ -180,7 +189,17 @@ void resolve_window(std::string_view name, std::vector<double>& w, bool given, d
   }
 }
 
-void resolve_measure(const config_detail::MeasureGiven& g, double box_length, MeasureConfig& m) {
+// replicas <= data_sets: every replica measures at least one data set.
+void check_replicas(const RunConfig& r) {
+  if (r.replicas < 1 || r.replicas > r.data_sets) {
+    throw InputError(fmt::format(
+        "run.replicas = {} is outside the allowed range [1, {}] (run.data_sets; every replica "
+        "measures at least one data set)",
+        r.replicas, r.data_sets));
+  }
+}
+
+void resolve_measure(const GivenKeys& given, double box_length, MeasureConfig& m) {
   const double half_box = box_length / 2.0;
   if (m.r_max == 0) {
     m.r_max = std::min(30.0, half_box);
@@ -190,10 +209,10 @@ void resolve_measure(const config_detail::MeasureGiven& g, double box_length, Me
         "(0 = min(30, L/2))",
         format_number(m.r_max), format_number(1.0 + m.shell_width), format_number(half_box)));
   }
-  resolve_window("measure.tail_window", m.tail_window, g.tail_window, 0.0, m.speed_max,
-                 "measure.speed_max");
-  resolve_window("measure.power_law_window", m.power_law_window, g.power_law_window, 1.0, m.r_max,
-                 "measure.r_max");
+  resolve_window("measure.tail_window", m.tail_window, given.contains("measure.tail_window"), 0.0,
+                 m.speed_max, "measure.speed_max");
+  resolve_window("measure.power_law_window", m.power_law_window,
+                 given.contains("measure.power_law_window"), 1.0, m.r_max, "measure.r_max");
 }
 
 Config parse_document(std::string_view text, std::string_view source,
@@ -202,16 +221,15 @@ Config parse_document(std::string_view text, std::string_view source,
   config_detail::check_top_level(root);
   for (const std::string& item : overrides) apply_override(root, item);
   Config c;
-  const config_detail::SystemGiven sys = config_detail::read_system(root, c.system);
-  config_detail::read_forcing(root, c.forcing);
-  config_detail::read_run(root, c.run);
-  config_detail::read_engine(root, c.engine);
-  const config_detail::MeasureGiven meas = config_detail::read_measure(root, c.measure);
-  config_detail::read_output(root, c.output);
-  config_detail::read_dsmc(root, c.dsmc);
+  const GivenKeys given = config_detail::read_tables(root, c);
+  SystemGiven sys;
+  if (given.contains("system.n_particles")) sys.n_particles = c.system.n_particles;
+  if (given.contains("system.volume_fraction")) sys.volume_fraction = c.system.volume_fraction;
+  if (given.contains("system.box_length")) sys.box_length = c.system.box_length;
   resolve_system(sys, c.system);
   resolve_kicked(c.system.n_particles, c.forcing);
-  resolve_measure(meas, c.system.box_length, c.measure);
+  check_replicas(c.run);
+  resolve_measure(given, c.system.box_length, c.measure);
   return c;
 }
 

@@ -1,16 +1,20 @@
 // io/config.hpp — the run configuration: every key of a run's TOML file.
 //
-// Tables and keys mirror the TOML file one to one ([system] -> SystemConfig, ...).
-// parse_config() reads TOML text, applies `--set table.key=value` overrides,
-// rejects unknown keys and out-of-range values with InputError (one line that
-// names the key and the allowed range), and resolves derived values
-// (N <-> volume fraction <-> box length). to_toml() writes the fully resolved
-// configuration, which parses back to the identical Config.
+// Tables mirror the TOML file one to one ([system] -> SystemConfig, ...); a module that has its
+// own parameter struct owns it ([measure] is measure::MeasureParams) and Config aggregates it.
+// Each key is declared once — range, default, doc line — in io/config_schema.hpp: to add a key,
+// add the struct member here (or in the module's struct) and one line there.
+// parse_config() reads TOML text, applies `--set table.key=value` overrides, rejects unknown
+// keys and out-of-range values with InputError (one line that names the key and the allowed
+// range), and resolves derived values (N <-> volume fraction <-> box length). to_toml() writes
+// the fully resolved configuration, which parses back to the identical Config.
 #pragma once
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "measure/measure_params.hpp"
 
 namespace grangas {
 
@@ -49,20 +53,8 @@ struct EngineConfig {
   bool operator==(const EngineConfig&) const = default;
 };
 
-struct MeasureConfig {
-  double speed_bin = 0.1;                        // Delta c of f(c), g(c) (Eq. 18)
-  double speed_max = 6.0;                        // histogram range 0..speed_max in c
-  int sonine_order = 5;                          // K: a_1..a_K by Eq. 20 and Eq. 21
-  std::vector<double> tail_window = {2.0, 4.0};  // c range for the tail exponent fit
-  double shell_width = 0.1053;                   // delta r of Eq. 25, in sigma
-  double r_max = 0;  // 0 = min(30, L/2); parse_config resolves it to that value
-  std::vector<double> power_law_window = {2.0, 20.0};  // r/sigma range of the r^-(1+alpha) fit
-  bool correlations = true;                            // velocity correlations (Sec. IV B)
-  double exact_range = 4.0;  // r/sigma below which pairs are summed exactly (pre/post, contact)
-  double fft_spacing = 0.4;  // largest FFT grid spacing in sigma for the long-range correlations
-  int threads = 2;           // worker threads of the correlation pass (pair loop and FFTW)
-  bool operator==(const MeasureConfig&) const = default;
-};
+// [measure] is the samplers' own struct (measure/measure_params.hpp).
+using MeasureConfig = measure::MeasureParams;
 
 struct OutputConfig {
   bool snapshots = false;           // write positions and velocities of every data set

@@ -2,29 +2,22 @@
 #include "io/config_reader.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <sstream>
 
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
+#include "io/config_schema.hpp"
 
 namespace grangas::config_detail {
 
 namespace {
 
-std::string join(std::initializer_list<std::string_view> names) {
+std::string join(std::span<const std::string_view> names) {
   std::string out;
   for (std::string_view n : names) {
-    if (!out.empty()) out += ", ";
-    out += n;
-  }
-  return out;
-}
-
-std::string join_tables() {
-  std::string out;
-  for (std::string_view n : kTableNames) {
     if (!out.empty()) out += ", ";
     out += n;
   }
@@ -66,13 +59,14 @@ std::string describe_node(const toml::node& node) {
 }
 
 void check_top_level(const toml::table& root) {
+  const std::vector<std::string> tables = config_schema::table_names();
   for (const auto& [key, node] : root) {
     bool known = false;
-    for (std::string_view t : kTableNames) known = known || key.str() == t;
+    for (const std::string& t : tables) known = known || key.str() == t;
     if (!known) {
       throw InputError(fmt::format("unknown {} '{}' (allowed tables: {})",
                                    node.is_table() ? "table" : "top-level key", key.str(),
-                                   join_tables()));
+                                   fmt::join(tables, ", ")));
     }
     if (!node.is_table()) {
       throw InputError(fmt::format("'{}' must be a table [{}] (got {} {})", key.str(), key.str(),
@@ -82,7 +76,7 @@ void check_top_level(const toml::table& root) {
 }
 
 TableReader::TableReader(const toml::table& root, std::string_view name,
-                         std::initializer_list<std::string_view> allowed_keys)
+                         std::span<const std::string_view> allowed_keys)
     : table_(root.get_as<toml::table>(name)), table_name_(name) {
   if (table_ == nullptr) return;
   for (const auto& [key, node] : *table_) {

@@ -7,8 +7,8 @@
 #include <toml++/toml.h>
 
 #include <cstdint>
-#include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,7 +22,7 @@ class TableReader {
  public:
   // `root` is the whole document; a missing [name] table reads as empty.
   TableReader(const toml::table& root, std::string_view name,
-              std::initializer_list<std::string_view> allowed_keys);
+              std::span<const std::string_view> allowed_keys);
 
   // "table.key", the name used in every message.
   std::string name(std::string_view key) const;
@@ -46,12 +46,7 @@ class TableReader {
   std::string table_name_;
 };
 
-// The table names a config may hold, in file order.
-inline constexpr std::string_view kTableNames[] = {"system", "forcing", "run",
-                                                   "engine", "measure", "output",
-                                                   "dsmc"};
-
-// Rejects top-level keys that are not one of kTableNames.
+// Rejects top-level keys that are not one of the schema's tables.
 void check_top_level(const toml::table& root);
 
 }  // namespace grangas::config_detail

@@ -9,7 +9,7 @@
 
 namespace grangas::measure {
 
-Sampler::Sampler(const MeasureConfig& cfg, double box_length)
+Sampler::Sampler(const MeasureParams& cfg, double box_length)
     : cfg_(cfg), l_(box_length), bins_(cfg.speed_bin, cfg.speed_max) {
   if (!(box_length > 0)) throw std::invalid_argument("sampler: box_length must be > 0");
   if (cfg.sonine_order < 1)

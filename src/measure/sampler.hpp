@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/snapshot.hpp"
-#include "io/config.hpp"
 #include "measure/fits.hpp"
+#include "measure/measure_params.hpp"
 #include "measure/result_set.hpp"
 #include "measure/speed_distribution.hpp"
 #include "measure/stats.hpp"
@@ -31,7 +31,7 @@ inline constexpr double kA1Threshold = 1e-4;
 
 class Sampler {
  public:
-  Sampler(const MeasureConfig& cfg, double box_length);
+  Sampler(const MeasureParams& cfg, double box_length);
   ~Sampler();
   Sampler(Sampler&&) noexcept;
 
@@ -40,7 +40,7 @@ class Sampler {
   void add(const Snapshot& snap);
 
   std::size_t data_sets() const { return temperature_.data_sets(); }
-  const MeasureConfig& config() const { return cfg_; }
+  const MeasureParams& config() const { return cfg_; }
   double box_length() const { return l_; }
   bool correlations() const { return bool(corr_); }
 
@@ -77,7 +77,7 @@ class Sampler {
   void merge(const Sampler& other);     // appends other's data sets after this one's
 
  private:
-  MeasureConfig cfg_;
+  MeasureParams cfg_;
   double l_;
   SpeedBins bins_;
   std::unique_ptr<CorrelationPass> corr_;

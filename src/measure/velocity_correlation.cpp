@@ -11,12 +11,12 @@
 
 namespace grangas::measure {
 
-double resolved_r_max(const MeasureConfig& cfg, double L) {
+double resolved_r_max(const MeasureParams& cfg, double L) {
   const double r = cfg.r_max > 0 ? cfg.r_max : std::min(30.0, 0.5 * L);
   return std::min(r, 0.5 * L);
 }
 
-CorrelationPass::CorrelationPass(const MeasureConfig& cfg, double L)
+CorrelationPass::CorrelationPass(const MeasureParams& cfg, double L)
     : l_(L),
       threads_(std::max(1, cfg.threads)),
       shells_(1.0, cfg.shell_width, resolved_r_max(cfg, L)) {

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "io/config.hpp"
 #include "measure/fft_grid.hpp"
+#include "measure/measure_params.hpp"
 #include "measure/shells.hpp"
 
 namespace grangas::measure {
@@ -27,7 +27,7 @@ struct CorrelationCurves {
 class CorrelationPass {
  public:
   // r_max = cfg.r_max or min(30, L/2); shells from sigma in steps of cfg.shell_width.
-  CorrelationPass(const MeasureConfig& cfg, double box_length);
+  CorrelationPass(const MeasureParams& cfg, double box_length);
   ~CorrelationPass();
 
   // vel: peculiar velocities v - <v>; temperature: T of the data set (Eq. 6).
@@ -51,6 +51,6 @@ class CorrelationPass {
 };
 
 // r_max actually used: cfg value, or min(30, L/2) when 0; never beyond L/2.
-double resolved_r_max(const MeasureConfig& cfg, double box_length);
+double resolved_r_max(const MeasureParams& cfg, double box_length);
 
 }  // namespace grangas::measure

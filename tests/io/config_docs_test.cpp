@@ -1,13 +1,15 @@
-// Keeps docs/config.md honest: it lists exactly the keys that to_toml writes, and its
-// example parses.
+// Keeps docs/config.md honest: it lists exactly the keys declared in io/config_schema.hpp with
+// their defaults, to_toml writes every one of them, and the docs' example parses.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
 
 #include "io/config.hpp"
+#include "io/config_schema.hpp"
 
 namespace grangas {
 namespace {
@@ -19,16 +21,31 @@ std::string docs() {
   return s.str();
 }
 
-// "table.key" for every row "| `key` | ..." under a heading "## [table]".
-std::set<std::string> documented_keys(const std::string& text) {
-  std::set<std::string> keys;
+// "table.key" -> default column for every row "| `key` | default | ..." under "## [table]",
+// with the backticks of the default removed.
+std::map<std::string, std::string> documented_keys(const std::string& text) {
+  std::map<std::string, std::string> keys;
   std::istringstream in(text);
   std::string line, table;
   while (std::getline(in, line)) {
+    if (line.rfind("## ", 0) == 0) table.clear();
     if (line.rfind("## [", 0) == 0) table = line.substr(4, line.find(']') - 4);
     if (!table.empty() && line.rfind("| `", 0) == 0) {
-      keys.insert(table + "." + line.substr(3, line.find('`', 3) - 3));
+      const std::string key = line.substr(3, line.find('`', 3) - 3);
+      const size_t b = line.find('|', 1) + 1, e = line.find('|', b);
+      std::string def = line.substr(b, e - b);
+      std::erase(def, '`');
+      keys[table + "." + key] = def.substr(1, def.size() - 2);  // the cell's padding spaces
     }
+  }
+  return keys;
+}
+
+// The same from the schema (io/config_schema.hpp): every declared key and its default.
+std::map<std::string, std::string> declared_keys() {
+  std::map<std::string, std::string> keys;
+  for (const config_schema::KeyInfo& k : config_schema::key_infos()) {
+    keys[k.table + "." + k.name] = k.default_text;
   }
   return keys;
 }
@@ -48,11 +65,17 @@ std::set<std::string> written_keys(const std::string& toml) {
   return keys;
 }
 
-TEST(ConfigDocs, ListEveryKeyAndNoOther) {
+TEST(ConfigDocs, ListEveryDeclaredKeyWithItsDefaultAndNoOther) {
   const std::string text = docs();
   ASSERT_FALSE(text.empty()) << GRANGAS_CONFIG_DOC;
+  EXPECT_EQ(documented_keys(text), declared_keys());
+}
+
+TEST(ConfigDocs, TheWriterWritesEveryDeclaredKey) {
+  std::set<std::string> declared;
+  for (const auto& [key, def] : declared_keys()) declared.insert(key);
   // strength is only written when given.
-  EXPECT_EQ(documented_keys(text), written_keys(to_toml(parse_config("", {"forcing.strength=1"}))));
+  EXPECT_EQ(written_keys(to_toml(parse_config("", {"forcing.strength=1"}))), declared);
 }
 
 TEST(ConfigDocs, ExampleParses) {

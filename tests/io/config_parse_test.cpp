@@ -207,8 +207,8 @@ TEST(ConfigParse, LoadConfigFileReadsAFile) {
   std::remove(path.c_str());
 }
 
-// Trips when someone adds a field to config.hpp: the parser (config_tables.cpp), to_toml
-// (config_toml.cpp), config_json.cpp and docs/config.md must learn it, then update the sizes.
+// Trips when someone adds a field to a config struct: declare its key in io/config_schema.hpp
+// (the reader, to_toml and config_json follow) and in docs/config.md, then update the sizes.
 TEST(ConfigSchema, EveryFieldIsKnownToTheParser) {
   EXPECT_EQ(sizeof(SystemConfig), 32u);
   EXPECT_EQ(sizeof(ForcingConfig), 80u);

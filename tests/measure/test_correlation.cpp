@@ -11,8 +11,8 @@
 namespace grangas::measure {
 namespace {
 
-MeasureConfig corr_config(double r_max) {
-  MeasureConfig c;
+MeasureParams corr_config(double r_max) {
+  MeasureParams c;
   c.r_max = r_max;
   c.exact_range = 4.0;
   c.threads = 2;
@@ -87,7 +87,7 @@ TEST(Correlation, BuiltInCorrelationIsRecovered) {
 // Pre- and post-collisional pairs partition the shell (r12.v12 = 0 has measure zero).
 TEST(Correlation, PreAndPostPartitionTheExactShells) {
   const double L = 30;
-  MeasureConfig cfg = corr_config(3.0);  // all shells exact
+  MeasureParams cfg = corr_config(3.0);  // all shells exact
   Sampler s(cfg, L);
   s.add(test::wave_snapshot(15000, L, 2, 1.0, 0.5, 77));
   ASSERT_EQ(s.correlation_pass()->grid(), nullptr);

@@ -25,7 +25,7 @@ TEST(FftVsPairLoop, AgreeOnASmallSystem) {
   const std::size_t n = 8000;
   const double L = 27.0, a = 1.0, noise = 0.6;
   const int mode = 1, sets = 6;
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.r_max = 0.5 * L - 1.0;
   cfg.exact_range = 4.0;
   cfg.threads = 2;

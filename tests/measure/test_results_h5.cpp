@@ -26,7 +26,7 @@ TEST(ResultsH5, WritesCurvesWithAttributesAtomically) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("grangas_h5_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  MeasureConfig cfg;
+  measure::MeasureParams cfg;
   cfg.r_max = 5;
   measure::Sampler s(cfg, 16.0);
   for (int d = 0; d < 2; ++d) s.add(test::wave_snapshot(2000, 16.0, 1, 0.5, 1.0, 20 + d));

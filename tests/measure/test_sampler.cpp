@@ -8,7 +8,7 @@ namespace grangas::measure {
 namespace {
 
 TEST(Sampler, SummaryHasTheAgreedKeys) {
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.r_max = 6;
   Sampler s(cfg, 20.0);
   for (int d = 0; d < 3; ++d) s.add(test::wave_snapshot(3000, 20.0, 1, 0.5, 1.0, 10 + d));
@@ -31,7 +31,7 @@ TEST(Sampler, SummaryHasTheAgreedKeys) {
 }
 
 TEST(Sampler, MeanAndStdOverDataSets) {
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.correlations = false;
   Sampler s(cfg, 1.0);
   for (double T : {1.0, 2.0, 3.0}) {
@@ -47,7 +47,7 @@ TEST(Sampler, MeanAndStdOverDataSets) {
 }
 
 TEST(Sampler, DsmcModeNeedsNoPositions) {
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.correlations = false;
   Sampler s(cfg, 5.0);
   Snapshot snap;
@@ -59,7 +59,7 @@ TEST(Sampler, DsmcModeNeedsNoPositions) {
 }
 
 TEST(Sampler, RejectsBadInput) {
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.r_max = 4;
   Sampler s(cfg, 10.0);
   Snapshot snap;

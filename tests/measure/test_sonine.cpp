@@ -10,8 +10,8 @@
 namespace grangas::measure {
 namespace {
 
-MeasureConfig no_correlations() {
-  MeasureConfig c;
+MeasureParams no_correlations() {
+  MeasureParams c;
   c.correlations = false;
   return c;
 }

@@ -32,7 +32,7 @@ TEST(SpeedDistribution, MbBinProbabilityIsTheExactIntegral) {
 // var(ln c) the shift of the bin from the sampled T (var(ln T) = 2/(3N), ln c moves by -ln T/2).
 // Sparser bins: exact Poisson two-sided tail probability of the observed count >= 1e-6.
 TEST(SpeedDistribution, MaxwellianHasZeroDeviationInEveryBin) {
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.correlations = false;
   Sampler s(cfg, 10.0);
   Snapshot snap;

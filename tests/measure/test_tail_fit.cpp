@@ -37,7 +37,7 @@ TEST(TailFit, RecoversTwo) {
 
 // Through the Sampler: a Maxwellian's f~ tail has beta = 2 (c is scaled by its own T).
 TEST(TailFit, MaxwellianThroughSamplerGivesTwo) {
-  MeasureConfig cfg;
+  MeasureParams cfg;
   cfg.correlations = false;
   Sampler s(cfg, 10.0);
   for (int d = 0; d < 4; ++d) {
