@@ -37,7 +37,9 @@ class CellGrid {
            coord(packed, 2) - 1u < m_ - 2u;
   }
   // Linear offset of the neighbour (dx, dy, dz) of an interior cell.
-  int32_t offset(int dx, int dy, int dz) const { return dx + int32_t(m_) * (dy + int32_t(m_) * dz); }
+  int32_t offset(int dx, int dy, int dz) const {
+    return dx + int32_t(m_) * (dy + int32_t(m_) * dz);
+  }
   uint32_t cell_of(double x, double y, double z) const;  // packed, positions in [0, L)
 
   uint32_t head(uint32_t linear_cell) const { return head_[linear_cell]; }
@@ -52,10 +54,16 @@ class CellGrid {
   }
   void remove(Particle* part, uint32_t i, uint32_t linear_cell) {
     const uint32_t p = prev_[i], n = part[i].next;
-    if (p != kNone) part[p].next = n; else head_[linear_cell] = n;
+    if (p != kNone)
+      part[p].next = n;
+    else
+      head_[linear_cell] = n;
     if (n != kNone) prev_[n] = p;
   }
   size_t bytes() const { return 4 * (head_.capacity() + prev_.capacity()); }
+  // Engine state restore: puts back the heads and rebuilds the back links from the forward
+  // links; false unless every particle is on exactly one list, the one of its own cell.
+  bool restore(const std::vector<uint32_t>& heads, const Particle* part, uint32_t n);
 
  private:
   uint32_t m_ = 0;

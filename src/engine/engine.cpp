@@ -1,9 +1,10 @@
 // engine/engine.cpp — construction, the event loop and the three kinds of event.
 #include "engine/engine.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -12,18 +13,15 @@ namespace grangas {
 
 Engine::Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
                double start_time, uint64_t kick_step)
-    : p_(p), n_(uint32_t(pos.size())), e_(p.restitution), t_now_(start_time), kick_step_(kick_step) {
-  if (pos.size() != vel.size() || n_ < 2) throw std::invalid_argument("Engine: need N >= 2 particles");
+    : p_(p),
+      n_(uint32_t(pos.size())),
+      e_(p.restitution),
+      t_now_(start_time),
+      kick_step_(kick_step) {
+  if (pos.size() != vel.size() || n_ < 2)
+    throw std::invalid_argument("Engine: need N >= 2 particles");
+  setup();
   const double l = p_.box_length;
-  const double density = n_ / (l * l * l);
-  // Cells hold ~cell_occupancy particles, but are never below sigma nor fewer than 3 a side.
-  const bool batches = p_.forcing && 2 * uint64_t(p_.forcing->kicked) > n_;
-  const double occupancy = p_.cell_occupancy > 0 ? p_.cell_occupancy : (batches ? 0.6 : 0.45);
-  grid_.init(l, std::max(1.0, std::min(std::cbrt(occupancy / density), l / 3)), n_);
-  part_.resize(n_);
-  id_.resize(n_);
-  ev_.assign(n_, Event{EventTree::kNever, EventTree::kNever, 0, 0, 0, 0, 1});
-  index_of_id_.resize(n_);
   for (uint32_t k = 0; k < n_; ++k) {
     Particle& a = part_[k];
     a.r = pos[k];
@@ -37,34 +35,56 @@ Engine::Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::v
     a.cell = grid_.cell_of(a.r.x, a.r.y, a.r.z);
     index_of_id_[k] = k;
   }
-  init_offsets();
-  tree_.resize(n_ + 1);  // leaf n_ is the system event (kicks)
-  if (p_.forcing) {
-    forcing_.emplace(*p_.forcing, n_);
-    next_kick_ = double(kick_step_ + 1) * forcing_->interval();
-  }
+  if (forcing_) next_kick_ = double(kick_step_ + 1) * forcing_->interval();
   ke_ = kinetic_energy();
   collapse_t0_ = start_time;
+}
+
+void Engine::setup() {
+  if ((p_.interrupt_every & (p_.interrupt_every - 1)) != 0 || p_.interrupt_every == 0)
+    throw std::invalid_argument("Engine: interrupt_every must be a power of two");
+  const double l = p_.box_length;
+  const double density = n_ / (l * l * l);
+  // Cells hold ~cell_occupancy particles, but are never below sigma nor fewer than 3 a side.
+  const bool batches = p_.forcing && 2 * uint64_t(p_.forcing->kicked) > n_;
+  const double occupancy = p_.cell_occupancy > 0 ? p_.cell_occupancy : (batches ? 0.6 : 0.45);
+  grid_.init(l, std::max(1.0, std::min(std::cbrt(occupancy / density), l / 3)), n_);
+  part_.resize(n_);
+  id_.resize(n_);
+  ev_.assign(n_, Event{EventTree::kNever, EventTree::kNever, 0, 0, 0, 0, 1});
+  index_of_id_.resize(n_);
+  init_offsets();
+  tree_.resize(n_ + 1);  // leaf n_ is the system event (kicks)
+  if (p_.forcing) forcing_.emplace(*p_.forcing, n_);
 }
 
 void Engine::set_noise_strength(double f) {
   if (forcing_) forcing_->set_strength(f);
 }
 
-void Engine::advance_to(double t) {
-  if (t < t_now_) throw std::invalid_argument("Engine::advance_to: time runs forward only");
-  // Every call starts from a synchronised state and rebuilds from it alone, so that a run
+bool Engine::advance_to(double t, const Interrupt& interrupt) {
+  if (in_segment_ && t != target_)
+    throw std::invalid_argument("Engine::advance_to: an interrupted call must be continued");
+  if (!in_segment_ && t < t_now_)
+    throw std::invalid_argument("Engine::advance_to: time runs forward only");
+  target_ = t;
+  // Every segment starts from a synchronised state and rebuilds from it alone, so that a run
   // resumed from a checkpoint taken between calls follows the same trajectory bit for bit.
   const double every = p_.reorder_interval;
   for (;;) {
-    double next = every > 0 ? (std::floor(t_now_ / every) + 1) * every : t;
-    while (every > 0 && next <= t_now_) next += every;  // t_now_ / every rounded down a step
-    stop_ = std::min(next, t);
-    canonicalize();
-    rebuild();
-    run_events();
+    if (!in_segment_) {
+      double next = every > 0 ? (std::floor(t_now_ / every) + 1) * every : t;
+      while (every > 0 && next <= t_now_) next += every;  // t_now_ / every rounded down a step
+      stop_ = std::min(next, t);
+      segment_t0_ = t_now_;
+      canonicalize();
+      rebuild();
+      in_segment_ = true;
+    }
+    if (!run_events(interrupt)) return false;
     sync_all(stop_);
-    if (stop_ >= t) break;
+    in_segment_ = false;
+    if (stop_ >= t) return true;
   }
 }
 
@@ -83,13 +103,15 @@ void Engine::canonicalize() {
   reorder();
   ke_ = kinetic_energy();
   events_ = 0;
+  collisions_in_window_ = 0;
   collapse_t0_ = t_now_;
 }
 
-void Engine::run_events() {
+bool Engine::run_events(const Interrupt& interrupt) {
+  const uint64_t mask = p_.interrupt_every - 1;
   for (;;) {
     const double t = tree_.top_time();
-    if (!(t < stop_)) break;
+    if (!(t < stop_)) return true;
     const uint32_t i = tree_.top();
     stats_.ke_integral += ke_ * (t - t_now_);
     t_now_ = t;
@@ -110,7 +132,9 @@ void Engine::run_events() {
         cross(i, t);
       }
     }
-    if ((++events_ & 0xFFFFFu) == 0) check_collapse();
+    // Checked after the event, so that a continued call starts with the next one.
+    if ((++events_ & mask) == 0 || i == n_)
+      if (interrupt && interrupt()) return false;
   }
 }
 
@@ -150,6 +174,9 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   predict_cells(j, 0, 0, i);
   predict_crossing(j);
   schedule(j);
+  // Only collisions count towards the collapse detector: kicks and crossings at a high rate
+  // are no collapse (a tiny forcing.kick_interval made 2^20 kick events look like one).
+  if ((++collisions_in_window_ & 0xFFFFFu) == 0) check_collapse();
 }
 
 void Engine::cross(uint32_t i, double) {
@@ -192,7 +219,7 @@ void Engine::system_event(double t) {
 void Engine::check_collapse() {
   if (t_now_ - collapse_t0_ < p_.collapse_window)
     throw CollapseError(fmt::format(
-        "inelastic collapse at t = {:.6g}: 1048576 events advanced time by only {:.3g} "
+        "inelastic collapse at t = {:.6g}: 1048576 collisions advanced time by only {:.3g} "
         "(< {:.3g}) although collisions slower than the guard speed {:.3g} are made elastic; "
         "raise engine.collapse_guard or the restitution",
         t_now_, t_now_ - collapse_t0_, p_.collapse_window, p_.guard_speed));

@@ -8,11 +8,16 @@
 // with stamps that invalidate stale partners lazily; delayed particle states; a tournament
 // tree calendar; arrays reordered in space; and a prediction horizon: when every particle is
 // re-predicted at the next global kick or stop anyway, events beyond it are never computed.
-// Between advance_to() calls the state is synchronised: all particles at time(), so that
-// a checkpoint taken there resumes bit for bit.
+// Between completed advance_to() calls the state is synchronised: all particles at time().
+// advance_to() can also be interrupted (a predicate checked every few thousand events) and
+// leaves the state untouched; save_state() serialises the whole unsynchronised state, and an
+// Engine built from those bytes continues bit for bit (engine_state.cpp).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/snapshot.hpp"
@@ -28,8 +33,8 @@ namespace grangas {
 struct EngineParams {
   double box_length = 0;
   double restitution = 1;
-  double guard_speed = 0;       // normal approach speeds below this collide elastically
-  double collapse_window = 0;   // collapse if 2^20 events advance time less than this
+  double guard_speed = 0;      // normal approach speeds below this collide elastically
+  double collapse_window = 0;  // collapse if 2^20 collisions advance time less than this
   // Wanted mean particles per cell (cells never below sigma); 0 = auto. Measured best at
   // nu = 21.4 %, N = 477,500 (docs/performance.md): 0.6 when global kicks re-predict everyone
   // every 0.1 collision times (fewer cells, cheaper batches), 0.45 otherwise (fewer pair checks).
@@ -39,6 +44,9 @@ struct EngineParams {
   // re-synchronise and re-sort at every multiple of this time (0 = only at advance_to).
   // Multiples of a fixed time, so a resumed run re-sorts at the same moments.
   double reorder_interval = 0;
+  // Events between two calls of advance_to()'s interrupt predicate (a power of two; it is
+  // also called after every kick event, whose cost grows with N_k).
+  uint32_t interrupt_every = 1u << 14;
   std::optional<WhiteNoiseParams> forcing;
 };
 
@@ -60,9 +68,20 @@ class Engine {
  public:
   Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
          double start_time = 0, uint64_t kick_step = 0);
+  // The engine that save_state() wrote, continuing bit for bit (p: the same parameters, but
+  // F is taken from the state). Throws std::invalid_argument if the bytes are not such a state.
+  Engine(const EngineParams& p, std::string_view state);
 
-  // Processes every event before t, then brings all particles to time t.
-  void advance_to(double t);
+  // Wall clock, stop flags: returns true to interrupt advance_to(). It must not touch the engine.
+  using Interrupt = std::function<bool()>;
+  // Processes every event before t, then brings all particles to time t, and returns true.
+  // If `interrupt` returns true first, returns false at once with the state untouched
+  // (time() is that of the last event); the next call must ask for the same t and continues
+  // exactly where this one stopped, as does an engine built from save_state() meanwhile.
+  bool advance_to(double t, const Interrupt& interrupt = {});
+  // The whole state, synchronised or not: particles with their own times, pending events and
+  // stamps, cell lists, calendar, kick step, counters.
+  std::string save_state() const;
   double time() const { return t_now_; }
   uint32_t size() const { return n_; }
   const EngineStats& stats() const { return stats_; }
@@ -83,8 +102,9 @@ class Engine {
   void set_collision_log(std::vector<CollisionRecord>* log) { log_ = log; }
 
  private:
+  void setup();  // everything that follows from p_ and n_ alone
   // events (engine.cpp)
-  void run_events();
+  bool run_events(const Interrupt& interrupt);
   void canonicalize();
   void collide(uint32_t i, uint32_t j, double t);
   void cross(uint32_t i, double t);
@@ -112,14 +132,15 @@ class Engine {
   uint32_t n_;
   double e_;
   std::vector<Particle, detail::HugeAlloc<Particle>> part_;
-  std::vector<uint32_t, detail::HugeAlloc<uint32_t>> id_;  // stable label of the particle at each array index
+  std::vector<uint32_t, detail::HugeAlloc<uint32_t>>
+      id_;  // stable label of the particle at each array index
   std::vector<Event, detail::HugeAlloc<Event>> ev_;
   std::vector<uint32_t, detail::HugeAlloc<uint32_t>> index_of_id_;
   CellGrid grid_;
   EventTree tree_;
   std::optional<WhiteNoise> forcing_;
   std::vector<uint32_t> kick_slots_, kick_ids_;
-  std::vector<Vec3> kick_xi_;          // global_kick(): xi of each pair
+  std::vector<Vec3> kick_xi_;         // global_kick(): xi of each pair
   std::vector<uint32_t> cell_start_;  // rebuild(): first index into its order of each cell
   EngineStats stats_;
   double t_now_ = 0, ke_ = 0;  // ke_: running total kinetic energy
@@ -128,8 +149,11 @@ class Engine {
   double stop_ = EventTree::kNever;
   uint64_t kick_step_ = 0;
   uint64_t events_ = 0;
+  uint64_t collisions_in_window_ = 0;  // collapse detector: collisions only, never kicks
   uint32_t rebuilds_since_reorder_ = 0;
   double collapse_t0_ = 0;
+  bool in_segment_ = false;  // advance_to() was interrupted inside a segment towards target_
+  double target_ = 0, segment_t0_ = 0;
   std::vector<CollisionRecord>* log_ = nullptr;
   // Neighbour stencils (predict.cpp): dx, dy, dz of the 27 cells in scan order, of the 9
   // cells gained by a crossing along each axis and direction ([axis][dir > 0]), and their

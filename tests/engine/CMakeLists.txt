@@ -1,3 +1,3 @@
 grangas_add_test(test_engine
-  SOURCES reference_engine.cpp test_reference.cpp test_physics.cpp
+  SOURCES reference_engine.cpp test_reference.cpp test_physics.cpp test_engine_state.cpp
   LIBS grangas_engine)

@@ -1,7 +1,8 @@
-// run/byte_codec.hpp — little-endian encoding of numbers, strings and vectors into a byte
+// core/byte_codec.hpp — little-endian encoding of numbers, strings and vectors into a byte
 // string, and a bounds-checked decoder that never reads past its input and never allocates
 // more than the input could hold (every count is checked against the bytes left first).
-// Used by the checkpoint format (run/checkpoint.cpp).
+// Used by the checkpoint format (run/checkpoint.cpp) and the engine state
+// (engine/engine_state.cpp).
 #pragma once
 #include <bit>
 #include <cstdint>

@@ -1,0 +1,167 @@
+// engine/engine_state.cpp — the engine's whole state as bytes, and an engine rebuilt from them.
+//
+// Mid-interval checkpoints (a stop or a checkpoint at any wall-clock moment) must not
+// synchronise the particles: that would change the trajectory at a wall-clock-chosen instant.
+// So everything the event loop reads is saved as it is: particles with their own times,
+// pending events with stamps, ids, cell lists, kick state, counters. What follows from
+// those is rebuilt: the calendar (leaf i is the earlier of particle i's two event times, leaf N
+// the next kick; inner nodes are a function of the leaves) and the horizon. Scratch arrays are
+// not state. Decoding checks every index, link and time against the invariants of the event
+// loop, so that damaged bytes give an error, never a crash or a loop that makes no progress.
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "core/byte_codec.hpp"
+#include "engine/engine.hpp"
+
+namespace grangas {
+
+namespace {
+
+constexpr uint32_t kMagic = 0x474E4553;  // "SENG"
+constexpr uint32_t kVersion = 1;
+
+void put_stats(codec::Writer& w, const EngineStats& s) {
+  for (uint64_t v : {s.collisions, s.guarded_collisions, s.cell_crossings, s.stale_events, s.kicks,
+                     s.kick_events, s.rebuilds})
+    w.u64(v);
+  for (double v : {s.injected_energy, s.dissipated_energy, s.virial, s.ke_integral}) w.f64(v);
+}
+
+EngineStats get_stats(codec::Reader& r) {
+  EngineStats s;
+  for (uint64_t* v : {&s.collisions, &s.guarded_collisions, &s.cell_crossings, &s.stale_events,
+                      &s.kicks, &s.kick_events, &s.rebuilds})
+    *v = r.u64("engine counters");
+  for (double* v : {&s.injected_energy, &s.dissipated_energy, &s.virial, &s.ke_integral})
+    *v = r.f64("engine counters");
+  return s;
+}
+
+[[noreturn]] void bad(const std::string& why) {
+  throw std::invalid_argument("engine state: " + why);
+}
+
+}  // namespace
+
+std::string Engine::save_state() const {
+  codec::Writer w;
+  w.u32(kMagic);
+  w.u32(kVersion);
+  w.u32(n_);
+  w.u32(grid_.per_side());
+  for (double v :
+       {t_now_, ke_, next_kick_, stop_, target_, segment_t0_, collapse_t0_, noise_strength()})
+    w.f64(v);
+  for (uint64_t v : {kick_step_, events_, collisions_in_window_}) w.u64(v);
+  w.u32(rebuilds_since_reorder_);
+  w.boolean(in_segment_);
+  put_stats(w, stats_);
+  for (uint32_t k = 0; k < n_; ++k) {
+    const Particle& a = part_[k];
+    for (int d = 0; d < 3; ++d) w.f64(a.r[d]);
+    for (int d = 0; d < 3; ++d) w.f64(a.v[d]);
+    w.f64(a.t);
+    w.u32(a.cell);
+    w.u32(a.next);
+    w.u32(id_[k]);
+    const Event& e = ev_[k];
+    w.f64(e.t_coll);
+    w.f64(e.t_cross);
+    w.u32(e.partner);
+    w.u32(e.partner_stamp);
+    w.u32(e.stamp);
+    w.u32(e.cross_axis);
+    w.i32(e.cross_dir);
+  }
+  const uint32_t cells = grid_.per_side() * grid_.per_side() * grid_.per_side();
+  for (uint32_t c = 0; c < cells; ++c) w.u32(grid_.head(c));
+  return std::move(w.bytes());
+}
+
+Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.restitution) {
+  codec::Reader r(state);
+  try {
+    if (r.u32("magic") != kMagic || r.u32("version") != kVersion) bad("not an engine state");
+    n_ = r.u32("particle count");
+    // Bound N by the bytes present before allocating anything (each particle is > 100 bytes).
+    if (n_ < 2 || n_ > r.left() / 100) bad("particle count out of range");
+    const uint32_t m = r.u32("cells per side");
+    setup();
+    if (m != grid_.per_side()) bad("cell grid of other parameters");
+    for (double* v : {&t_now_, &ke_, &next_kick_, &stop_, &target_, &segment_t0_, &collapse_t0_})
+      *v = r.f64("times");
+    const double strength = r.f64("noise strength");
+    for (uint64_t* v : {&kick_step_, &events_, &collisions_in_window_}) *v = r.u64("counters");
+    rebuilds_since_reorder_ = r.u32("counters");
+    in_segment_ = r.boolean("segment flag");
+    stats_ = get_stats(r);
+    if (!std::isfinite(t_now_) || !std::isfinite(ke_) || !std::isfinite(strength) || strength < 0)
+      bad("times or energies not finite");
+    if (forcing_ && next_kick_ != double(kick_step_ + 1) * forcing_->interval())
+      bad("next kick time does not match the kick step");
+    // Inside a segment: segment start <= now <= stop <= target, all finite.
+    if (in_segment_ && !(std::isfinite(segment_t0_) && segment_t0_ <= t_now_ && t_now_ <= stop_ &&
+                         stop_ <= target_ && std::isfinite(target_)))
+      bad("segment times out of order");
+    const double w = grid_.width(), slop = 1e-6 * w;
+    std::vector<uint8_t> seen(n_, 0);
+    for (uint32_t k = 0; k < n_; ++k) {
+      Particle& a = part_[k];
+      for (int d = 0; d < 3; ++d) a.r[d] = r.f64("particles");
+      for (int d = 0; d < 3; ++d) a.v[d] = r.f64("particles");
+      a.t = r.f64("particles");
+      a.cell = r.u32("particles");
+      a.next = r.u32("particles");
+      const uint32_t id = r.u32("particles");
+      Event& e = ev_[k];
+      e.t_coll = r.f64("events");
+      e.t_cross = r.f64("events");
+      e.partner = r.u32("events");
+      e.partner_stamp = r.u32("events");
+      e.stamp = r.u32("events");
+      const uint32_t axis = r.u32("events");
+      const int32_t dir = r.i32("events");
+      if (id >= n_ || seen[id]) bad("ids are not a permutation");
+      seen[id] = 1;
+      id_[k] = id;
+      index_of_id_[id] = k;
+      for (int d = 0; d < 3; ++d)
+        if (!std::isfinite(a.r[d]) || !std::isfinite(a.v[d])) bad("particle not finite");
+      // Between segments every particle is at time(); inside one, at its last event.
+      const bool t_ok = in_segment_ ? segment_t0_ <= a.t && a.t <= t_now_ : a.t == t_now_;
+      if (!t_ok || e.partner >= n_ || axis > 2 || (dir != 1 && dir != -1) || std::isnan(e.t_coll) ||
+          std::isnan(e.t_cross) || a.cell >> 30)
+        bad("particle or event out of range");
+      // Every crossing before now has been processed, so brought to now a particle is
+      // inside its cell (up to round-off): else its crossings would never bring it home.
+      for (int d = 0; d < 3; ++d) {
+        const double lo = CellGrid::coord(a.cell, d) * w, x = a.r[d] + (t_now_ - a.t) * a.v[d];
+        if (!(x >= lo - slop && x <= lo + w + slop)) bad("particle outside its cell");
+      }
+      e.cross_axis = uint8_t(axis);
+      e.cross_dir = int8_t(dir);
+    }
+    const uint32_t cells = m * m * m;
+    if (r.left() / 4 < cells) bad("truncated cell lists");
+    std::vector<uint32_t> heads(cells);
+    for (uint32_t& h : heads) h = r.u32("cell lists");
+    if (!grid_.restore(heads, part_.data(), n_)) bad("cell lists inconsistent");
+    if (r.left() != 0) bad("bytes after the end");
+    if (forcing_) forcing_->set_strength(strength);
+    if (in_segment_) {  // as rebuild() and schedule() leave them
+      horizon_ = forcing_ && forcing_->global() ? std::min(stop_, next_kick_) : stop_;
+      for (uint32_t i = 0; i < n_; ++i) {
+        const Event& e = ev_[i];
+        tree_.set_leaf(i, e.t_coll < e.t_cross ? e.t_coll : e.t_cross);
+      }
+      tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
+      tree_.build();
+    }
+  } catch (const codec::DecodeError& e) {
+    bad(e.what());
+  }
+}
+
+}  // namespace grangas

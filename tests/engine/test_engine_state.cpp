@@ -1,0 +1,158 @@
+// The engine's unsynchronised state: advance_to() interrupted at event counts drawn from a
+// fixed seed, the state saved and an engine rebuilt from the bytes, gives the collision log,
+// final state and counters of the uninterrupted run bit for bit (global kicks, few kicks, no
+// forcing with periodic re-sorting); damaged state bytes are refused, never crash; kick
+// events do not count towards the collapse detector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "core/errors.hpp"
+#include "engine/engine.hpp"
+#include "engine/initial_state.hpp"
+
+namespace grangas {
+namespace {
+
+struct Case {
+  uint32_t n = 300, kicked = 300;
+  bool forced = true;
+  double reorder_interval = 0;
+  double e = 0.6;
+};
+
+EngineParams params(const Case& c) {
+  EngineParams p;
+  p.box_length = std::cbrt(c.n * M_PI / 6 / 0.2);
+  p.restitution = c.e;
+  p.guard_speed = 1e-8;
+  p.collapse_window = 1e-12;
+  p.reorder_interval = c.reorder_interval;
+  p.interrupt_every = 32;
+  if (c.forced) p.forcing = WhiteNoiseParams{0.3, 0.02 * c.kicked / c.n, c.kicked, 5};
+  return p;
+}
+
+bool same_stats(const EngineStats& a, const EngineStats& b) {
+  return a.collisions == b.collisions && a.guarded_collisions == b.guarded_collisions &&
+         a.cell_crossings == b.cell_crossings && a.stale_events == b.stale_events &&
+         a.kicks == b.kicks && a.kick_events == b.kick_events && a.rebuilds == b.rebuilds &&
+         a.injected_energy == b.injected_energy && a.dissipated_energy == b.dissipated_energy &&
+         a.virial == b.virial && a.ke_integral == b.ke_integral;
+}
+
+void check_interrupted_equals_uninterrupted(const Case& c) {
+  const EngineParams p = params(c);
+  const auto pos = lattice_positions(c.n, p.box_length);
+  const auto vel = maxwellian_velocities(c.n, 1.0, 3);
+  const std::vector<double> targets = {0.5, 1.0, 1.7, 3.0, 5.0, 8.0};
+
+  std::vector<CollisionRecord> log_a;
+  Engine a(p, pos, vel);
+  a.set_collision_log(&log_a);
+  for (double t : targets) EXPECT_TRUE(a.advance_to(t));
+
+  std::vector<CollisionRecord> log_b;
+  Engine b(p, pos, vel);
+  b.set_collision_log(&log_b);
+  std::mt19937_64 rng(77);
+  int interruptions = 0;
+  // Interrupt at about one check in 12, i.e. at event counts a few hundred apart.
+  auto interrupt = [&] { return rng() % 12 == 0; };
+  for (double t : targets) {
+    while (!b.advance_to(t, interrupt)) {
+      ++interruptions;
+      const double before = b.time();
+      const std::string state = b.save_state();
+      b = Engine(p, state);  // a fresh engine from the bytes alone
+      b.set_collision_log(&log_b);
+      ASSERT_EQ(b.time(), before);
+      ASSERT_EQ(b.save_state(), state);  // the round trip loses nothing
+    }
+  }
+  EXPECT_GE(interruptions, 10);
+  ASSERT_EQ(log_a.size(), log_b.size());
+  EXPECT_GT(log_a.size(), 2000u);
+  for (size_t k = 0; k < log_a.size(); ++k) {
+    ASSERT_EQ(log_a[k].time, log_b[k].time) << "collision " << k;
+    ASSERT_EQ(log_a[k].id_a, log_b[k].id_a) << "collision " << k;
+    ASSERT_EQ(log_a[k].id_b, log_b[k].id_b) << "collision " << k;
+  }
+  const Snapshot sa = a.snapshot(), sb = b.snapshot();
+  ASSERT_EQ(sa.id, sb.id);
+  EXPECT_EQ(0, std::memcmp(sa.pos.data(), sb.pos.data(), sa.pos.size() * sizeof(Vec3)));
+  EXPECT_EQ(0, std::memcmp(sa.vel.data(), sb.vel.data(), sa.vel.size() * sizeof(Vec3)));
+  EXPECT_TRUE(same_stats(a.stats(), b.stats()));
+  EXPECT_EQ(a.kick_step(), b.kick_step());
+  EXPECT_EQ(a.save_state(), b.save_state());
+}
+
+TEST(EngineState, InterruptedGlobalKicksBitForBit) {
+  check_interrupted_equals_uninterrupted({});
+}
+TEST(EngineState, InterruptedFewKicksBitForBit) {
+  check_interrupted_equals_uninterrupted({.kicked = 10});
+}
+TEST(EngineState, InterruptedUnforcedWithReorderingBitForBit) {
+  check_interrupted_equals_uninterrupted({.forced = false, .reorder_interval = 0.3, .e = 0.95});
+}
+
+// An interrupted call must be continued with the same target.
+TEST(EngineState, InterruptedCallMustBeContinued) {
+  const Case c;
+  const EngineParams p = params(c);
+  Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  EXPECT_FALSE(e.advance_to(1.0, [] { return true; }));
+  EXPECT_THROW(e.advance_to(2.0), std::invalid_argument);
+  EXPECT_TRUE(e.advance_to(1.0));
+  EXPECT_EQ(e.time(), 1.0);
+}
+
+// Damaged bytes (a byte changed at random places, truncation) are either refused with
+// std::invalid_argument or decode to some engine; never a crash or an endless loop.
+TEST(EngineState, DamagedStateIsRefusedNotACrash) {
+  const Case c{.n = 60, .kicked = 10};
+  const EngineParams p = params(c);
+  Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; });
+  const std::string good = e.save_state();
+  std::mt19937_64 rng(9);
+  int refused = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::string bad = good;
+    const size_t at = rng() % bad.size();
+    bad[at] = char(bad[at] ^ (1u << (rng() % 8)));
+    if (trial % 4 == 0) bad.resize(rng() % good.size());
+    try {
+      Engine f(p, bad);
+      f.advance_to(0.6);
+    } catch (const std::invalid_argument&) {
+      ++refused;
+    } catch (const CollapseError&) {
+    }
+  }
+  EXPECT_GT(refused, 100);  // every truncation and every broken index or link is refused
+  EXPECT_THROW(Engine(p, std::string_view("short")), std::invalid_argument);
+}
+
+// A million kick events within the collapse window are no collapse (issue 13 item 3): only
+// collisions count. 2^20 kick events every 1e-6 span 1.05 time units < the window of 1.5 (the
+// old detector, counting every event, threw here), while 2^20 collisions, at about
+// N/2 * omega_E ~ 500 per unit time here, span ~2000 units.
+TEST(EngineState, KickEventsDoNotCountAsCollapse) {
+  EngineParams p;
+  const uint32_t n = 200;
+  p.box_length = std::cbrt(n * M_PI / 6 / 0.2);
+  p.restitution = 1.0;
+  p.collapse_window = 1.5;
+  p.forcing = WhiteNoiseParams{1e-3, 1e-6, 2, 7};
+  Engine e(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 2));
+  EXPECT_NO_THROW(e.advance_to(1.2));
+  EXPECT_GT(e.stats().kick_events, 1'100'000u);
+  EXPECT_LT(e.stats().collisions, 1u << 20);
+}
+
+}  // namespace
+}  // namespace grangas
