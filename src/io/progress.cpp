@@ -128,4 +128,12 @@ void Progress::finish(std::string_view extra) {
   }
 }
 
+void Progress::interrupt(std::string_view why) {
+  if (quiet_ || finished_) return;
+  finished_ = true;
+  if (line_open_) *sink_.out << '\n';
+  line_open_ = false;
+  *sink_.out << fmt::format("{}: {}\n", label_, why) << std::flush;
+}
+
 }  // namespace grangas

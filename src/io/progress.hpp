@@ -38,6 +38,8 @@ class Progress {
   void update(double done, std::string_view extra = {});
   // Final line (100%, elapsed time); further updates are ignored.
   void finish(std::string_view extra = {});
+  // The work stopped before the end: ends the line with `why` (never "done").
+  void interrupt(std::string_view why);
 
  private:
   std::string status_line(double done, std::string_view extra, double now) const;

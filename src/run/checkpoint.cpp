@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/byte_codec.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
-#include "run/byte_codec.hpp"
 
 namespace grangas {
 
@@ -49,9 +49,14 @@ void put_eq(Writer& w, const EquilibrationState& e) {
   w.boolean(e.result.steady);
   w.i32(e.result.stages);
   w.boolean(e.done);
+  w.boolean(e.in_stage);
+  w.boolean(e.first_half_done);
+  w.f64(e.stage_t0);
+  put_stats(w, e.a);
+  put_stats(w, e.b);
 }
 
-EquilibrationState get_eq(Reader& r) {
+EquilibrationState get_eq(Reader& r, uint32_t version) {
   EquilibrationState e;
   e.result.strength = r.f64("equilibration");
   e.result.temperature = r.f64("equilibration");
@@ -60,6 +65,13 @@ EquilibrationState get_eq(Reader& r) {
   e.result.steady = r.boolean("equilibration");
   e.result.stages = r.i32("equilibration");
   e.done = r.boolean("equilibration");
+  if (version >= 2) {
+    e.in_stage = r.boolean("equilibration");
+    e.first_half_done = r.boolean("equilibration");
+    e.stage_t0 = r.f64("equilibration");
+    e.a = get_stats(r);
+    e.b = get_stats(r);
+  }
   if (e.result.stages < 0 || e.result.stages > 100)
     throw codec::DecodeError("equilibration: stage count out of range");
   return e;
@@ -108,6 +120,9 @@ std::string payload(const ReplicaState& s) {
   put_stats(w, s.stats);
   put_vecs(w, s.pos);
   put_vecs(w, s.vel);
+  w.str(s.engine_state);
+  w.boolean(s.in_set);
+  put_stats(w, s.set_start);
   w.u64(s.sets.size());
   for (const Thermo& t : s.sets) put_thermo(w, t);
   w.u64(s.sampler.curves.size());
@@ -124,7 +139,7 @@ std::string payload(const ReplicaState& s) {
   return std::move(w.bytes());
 }
 
-ReplicaState parse_payload(std::string_view bytes) {
+ReplicaState parse_payload(std::string_view bytes, uint32_t version) {
   Reader r(bytes);
   ReplicaState s;
   s.config_toml = r.str("config text", kMaxText);
@@ -135,7 +150,7 @@ ReplicaState parse_payload(std::string_view bytes) {
   const uint32_t phase = r.u32("phase");
   if (phase > 2) throw codec::DecodeError("phase: unknown value");
   s.phase = static_cast<ReplicaPhase>(phase);
-  s.eq = get_eq(r);
+  s.eq = get_eq(r, version);
   s.t_start = r.f64("start time");
   s.start = get_stats(r);
   s.time = r.f64("time");
@@ -144,6 +159,11 @@ ReplicaState parse_payload(std::string_view bytes) {
   s.stats = get_stats(r);
   s.pos = get_vecs(r, "positions");
   s.vel = get_vecs(r, "velocities");
+  if (version >= 2) {
+    s.engine_state = r.str("engine state", r.left());
+    s.in_set = r.boolean("data set under way");
+    s.set_start = get_stats(r);
+  }
   s.sets.resize(r.count("data-set records", 8 * kThermoFields, kMaxSets));
   for (Thermo& t : s.sets) t = get_thermo(r);
   s.sampler.curves.resize(r.count("sampler curves", 8, 64));
@@ -195,9 +215,9 @@ ReplicaState decode_checkpoint(std::string_view bytes, const std::string& source
   Reader h(bytes.substr(8));
   const uint32_t version = h.u32("version"), header = h.u32("header size");
   const uint64_t length = h.u64("length"), sum = h.u64("checksum");
-  if (version != kCheckpointVersion)
+  if (version < 1 || version > kCheckpointVersion)
     throw corrupt(
-        fmt::format("format version {} (this grangas reads {})", version, kCheckpointVersion));
+        fmt::format("format version {} (this grangas reads 1 to {})", version, kCheckpointVersion));
   if (header != kHeaderBytes) throw corrupt("unexpected header size");
   if (length != bytes.size() - kHeaderBytes)
     throw corrupt(fmt::format("payload of {} bytes, header says {} (truncated?)",
@@ -205,13 +225,14 @@ ReplicaState decode_checkpoint(std::string_view bytes, const std::string& source
   const std::string_view body = bytes.substr(kHeaderBytes);
   if (codec::fnv1a64(body) != sum) throw corrupt("checksum mismatch");
   try {
-    return parse_payload(body);
+    return parse_payload(body, version);
   } catch (const codec::DecodeError& e) {
     throw corrupt(e.what());
   }
 }
 
-std::optional<LoadedCheckpoint> load_checkpoint(const fs::path& dir) {
+std::optional<LoadedCheckpoint> load_checkpoint(
+    const fs::path& dir, const std::function<void(const ReplicaState&)>& check) {
   LoadedCheckpoint out;
   std::string errors;
   for (const char* name : {kCheckpointFile, kCheckpointPrevFile}) {
@@ -223,6 +244,11 @@ std::optional<LoadedCheckpoint> load_checkpoint(const fs::path& dir) {
     }
     try {
       out.state = decode_checkpoint(read_file(p), "'" + p.string() + "'");
+      try {
+        if (check) check(out.state);
+      } catch (const InputError& e) {
+        throw InputError(fmt::format("checkpoint '{}' {}", p.string(), e.what()));
+      }
       out.file = p;
       return out;
     } catch (const InputError& e) {

@@ -9,6 +9,7 @@
 // the newest to .prev first, so one good checkpoint survives any single damaged file.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -18,7 +19,9 @@
 
 namespace grangas {
 
-inline constexpr uint32_t kCheckpointVersion = 1;
+// Version 2 adds the engine's whole state, so that a checkpoint can be taken mid-interval;
+// version 1 files (taken at boundaries) are still read.
+inline constexpr uint32_t kCheckpointVersion = 2;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kCheckpointPrevFile = "checkpoint.prev.bin";
 
@@ -35,8 +38,10 @@ struct LoadedCheckpoint {
 };
 
 // The newest intact checkpoint in `dir`: checkpoint.bin, else checkpoint.prev.bin.
-// nullopt if neither exists; InputError if files exist but none is intact.
-std::optional<LoadedCheckpoint> load_checkpoint(const std::filesystem::path& dir);
+// nullopt if neither exists; InputError if files exist but none is intact. `check` (e.g.
+// check_checkpoint_meaning) may throw InputError to refuse a decoded file as well.
+std::optional<LoadedCheckpoint> load_checkpoint(
+    const std::filesystem::path& dir, const std::function<void(const ReplicaState&)>& check = {});
 
 // Writes checkpoints of one replica into `dir`, keeping the previous one.
 class CheckpointWriter {

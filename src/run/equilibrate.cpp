@@ -24,17 +24,28 @@ EquilibrationState start_equilibration(const RunPlan& plan, double drift_toleran
   return st;
 }
 
-void equilibrate_stage(Engine& eng, const RunPlan& plan, EquilibrationState& st,
-                       const std::function<void(const std::string&)>& log) {
+bool equilibrate_stage(Engine& eng, const RunPlan& plan, EquilibrationState& st,
+                       const std::function<void(const std::string&)>& log,
+                       const Engine::Interrupt& interrupt) {
   EquilibrationResult& r = st.result;
   const int s = r.stages;
   const double half = 0.5 * plan.equilibration_time / kStages;
-  const EngineStats a = eng.stats();
-  eng.advance_to(eng.time() + half);
-  const EngineStats b = eng.stats();
-  eng.advance_to(eng.time() + half);
+  if (!st.in_stage) {
+    st.in_stage = true;
+    st.first_half_done = false;
+    st.stage_t0 = eng.time();
+    st.a = eng.stats();
+  }
+  if (!st.first_half_done) {
+    if (!eng.advance_to(st.stage_t0 + half, interrupt)) return false;
+    st.b = eng.stats();
+    st.first_half_done = true;
+  }
+  // The second half ends half after the first one's end (as (t0 + half) + half, not t0 + 2 half).
+  if (!eng.advance_to((st.stage_t0 + half) + half, interrupt)) return false;
+  st.in_stage = false;
   const EngineStats c = eng.stats();
-  const double t1 = mean_t(a, b, half, plan.n), t2 = mean_t(b, c, half, plan.n);
+  const double t1 = mean_t(st.a, st.b, half, plan.n), t2 = mean_t(st.b, c, half, plan.n);
   r.temperature = t2;
   r.drift = std::abs(t2 - t1) / (0.5 * (t1 + t2));
   r.stages = s + 1;
@@ -42,7 +53,7 @@ void equilibrate_stage(Engine& eng, const RunPlan& plan, EquilibrationState& st,
     r.strength *= std::pow(plan.temperature / t2, 1.5);
     eng.set_noise_strength(r.strength);
     log(fmt::format("equilibration stage {}: T = {:.5f} -> F = {:.6g}", s + 1, t2, r.strength));
-    return;
+    return true;
   }
   log(fmt::format("equilibration stage {}: T = {:.5f}, drift {:.4f} (allowed {:.4f})", s + 1, t2,
                   r.drift, r.drift_allowed));
@@ -54,6 +65,7 @@ void equilibrate_stage(Engine& eng, const RunPlan& plan, EquilibrationState& st,
   }
   if (st.done && !r.steady)
     log("warning: the temperature still drifts after the longest equilibration");
+  return true;
 }
 
 EquilibrationResult equilibrate(Engine& eng, const RunPlan& plan, double drift_tolerance,

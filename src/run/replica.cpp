@@ -1,9 +1,10 @@
 // run/replica.cpp — one replica: fresh or resumed engine, equilibration stages, data sets,
-// checkpoints at boundaries (see replica.hpp).
+// checkpoints at any moment (see replica.hpp).
 #include "run/replica.hpp"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -40,17 +41,6 @@ ReplicaState fresh_state(const ReplicaJob& job) {
 
 }  // namespace
 
-uint64_t replica_seed(uint64_t run_seed, uint32_t replica, uint32_t replicas) {
-  if (replicas <= 1) return run_seed;
-  RandomStream rs(run_seed, Stream::ReplicaSeed, replica, 0);
-  const uint64_t hi = rs.next_u32(), lo = rs.next_u32();
-  return ((hi << 32) | lo) & 0x7FFFFFFFFFFFFFFFull;
-}
-
-uint32_t replica_data_sets(uint32_t data_sets, uint32_t replica, uint32_t replicas) {
-  return data_sets / replicas + (replica < data_sets % replicas ? 1 : 0);
-}
-
 fs::path replica_dir(const fs::path& run_dir, uint32_t replica, uint32_t replicas) {
   return replicas <= 1 ? run_dir : run_dir / fmt::format("replica-{}", replica);
 }
@@ -68,10 +58,12 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   rc.run.seed = st.seed;
   EngineParams ep = engine_params(plan, rc);
   if (resume && ep.forcing) ep.forcing->strength = st.strength;
-  Engine eng = resume ? Engine(ep, st.pos, st.vel, st.time, st.kick_step)
-                      : Engine(ep, lattice_positions(plan.n, plan.box_length),
-                               maxwellian_velocities(plan.n, plan.temperature, st.seed));
+  Engine eng = !resume                    ? Engine(ep, lattice_positions(plan.n, plan.box_length),
+                                                   maxwellian_velocities(plan.n, plan.temperature, st.seed))
+               : !st.engine_state.empty() ? Engine(ep, st.engine_state)
+                                          : Engine(ep, st.pos, st.vel, st.time, st.kick_step);
   if (resume) eng.restore_stats(st.stats);
+  st.engine_state.clear();  // up to date only when a checkpoint is written
   measure::Sampler sampler(job.config.measure, plan.box_length);
   if (resume) sampler.restore(st.sampler);
   // output.snapshots: every data set's positions and velocities (io/trajectory_output.hpp);
@@ -93,9 +85,11 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
     st.kick_step = eng.kick_step();
     st.strength = eng.noise_strength();
     st.stats = eng.stats();
+    st.engine_state = eng.save_state();
     st.sampler = sampler.state();
     st.wall_seconds = wall_before + seconds_since(wall0);
     writer.write(st);
+    st.engine_state.clear();
     ++st.sequence;
     last_checkpoint = Clock::now();
   };
@@ -107,9 +101,29 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
     return stop;
   };
   const double units = 1.0 + st.data_sets;
+  // Inside an interval the engine wakes up every `wake` seconds of wall time (its predicate
+  // is read every few thousand events and never changes the trajectory); then a stop is
+  // honoured, a due checkpoint written, progress reported, wherever the run is (issue 13).
+  const double wake = std::min({0.5, job.config.output.checkpoint_seconds,
+                                std::max(0.05, job.config.output.progress_seconds)});
+  Clock::time_point last_wake = Clock::now();
+  const Engine::Interrupt interrupt = [&] {
+    return stop_signal() != 0 || seconds_since(last_wake) >= wake;
+  };
+  // After an interrupted advance: true = stop here (a checkpoint of this moment is written).
+  auto woken = [&](double done_units, const std::string& status) {
+    last_wake = Clock::now();
+    if (boundary()) return true;
+    job.progress(done_units / units, status);
+    return false;
+  };
   try {
     while (st.phase == ReplicaPhase::Equilibrating) {
-      equilibrate_stage(eng, plan, st.eq, job.log);
+      const double eq_done = std::min(1.0, st.eq.result.stages / 5.0);
+      if (!equilibrate_stage(eng, plan, st.eq, job.log, interrupt)) {
+        if (woken(eq_done, "equilibrating")) return st;
+        continue;
+      }
       job.progress(std::min(1.0, st.eq.result.stages / 5.0) / units, "equilibrating");
       if (st.eq.done) {
         st.phase = ReplicaPhase::Measuring;
@@ -124,9 +138,19 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
         st.phase = ReplicaPhase::Done;
         break;
       }
-      const EngineStats a = eng.stats();
+      if (!st.in_set) {
+        st.in_set = true;
+        st.set_start = eng.stats();
+      }
+      const EngineStats a = st.set_start;
       // Absolute target times (no accumulated round-off): set k ends at t_start + (k+1) dt.
-      eng.advance_to(st.t_start + double(k + 1) * plan.data_set_interval);
+      const double t_begin = st.t_start + double(k) * plan.data_set_interval;
+      if (!eng.advance_to(st.t_start + double(k + 1) * plan.data_set_interval, interrupt)) {
+        const double part = std::clamp((eng.time() - t_begin) / plan.data_set_interval, 0.0, 1.0);
+        if (woken(1.0 + k + part, fmt::format("data set {} of {}", k + 1, st.data_sets))) return st;
+        continue;
+      }
+      st.in_set = false;
       const Snapshot snap = eng.snapshot();
       if (job.config.engine.check_overlaps && eng.min_pair_distance_all_pairs() < 1.0 - 1e-9)
         throw std::runtime_error(fmt::format("overlap found at data set {}", k));
@@ -145,7 +169,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   }
   st.phase = ReplicaPhase::Done;
   trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpstrj)
-  checkpoint();  // the final one: everything the pooled summary needs
+  checkpoint();        // the final one: everything the pooled summary needs
   return st;
 }
 

@@ -1,9 +1,10 @@
 // run/replica_state.hpp — everything one replica of a run is, between two data sets: what a
 // checkpoint holds (run/checkpoint.hpp) and what the pooling step (run/pool.hpp) reads.
 //
-// The engine part is taken at a data-set (or equilibration-stage) boundary, where every
-// particle is synchronised at `time` (engine.hpp): particles by id, time, kick step, F and the
-// cumulative counters are then enough to build an Engine that continues bit for bit.
+// The engine part may be taken at any moment (a checkpoint every output.checkpoint_seconds of
+// wall time, a stop): engine_state is then the engine's whole unsynchronised state
+// (Engine::save_state), from which it continues bit for bit; pos/vel are the particles brought
+// to `time`, by id, which the meaning checks read (run/checkpoint_checks.hpp).
 #pragma once
 #include <cstdint>
 #include <string>
@@ -34,7 +35,11 @@ struct ReplicaState {
   uint64_t kick_step = 0;
   double strength = 0;  // F in use
   EngineStats stats;
-  std::vector<Vec3> pos, vel;  // by particle id
+  std::vector<Vec3> pos, vel;  // by particle id, at `time`
+  std::string engine_state;    // Engine::save_state(); empty in version-1 checkpoints
+  // A data set under way (its interval interrupted) and the counters at its start.
+  bool in_set = false;
+  EngineStats set_start;
   // Measured so far.
   std::vector<Thermo> sets;
   measure::SamplerState sampler;
