@@ -12,6 +12,10 @@ endif()
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_library(FFTW3_THREADS fftw3_threads REQUIRED)
+find_package(Threads REQUIRED)
 
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 set(SAN -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
@@ -28,6 +32,14 @@ target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(fuzz_parsers PUBLIC ${SRC})
 target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
                                           nlohmann_json::nlohmann_json)
+# The checkpoint meaning checks: the plan, the engine (its state decoder) and the sampler.
+file(GLOB CHECK_SRC ${SRC}/engine/*.cpp ${SRC}/forcing/*.cpp ${SRC}/measure/*.cpp
+     ${SRC}/theory/*.cpp)
+add_library(fuzz_checks STATIC ${CHECK_SRC} ${SRC}/run/plan.cpp ${SRC}/run/replica_seed.cpp
+                               ${SRC}/run/checkpoint_checks.cpp)
+target_compile_options(fuzz_checks PRIVATE -fsanitize=fuzzer-no-link)
+target_link_libraries(fuzz_checks PUBLIC fuzz_parsers ${FFTW3_THREADS} PkgConfig::FFTW3
+                                         Threads::Threads)
 
 foreach(target fuzz_config fuzz_sweep fuzz_checkpoint)
   add_executable(${target} ${target}.cpp)
@@ -35,3 +47,4 @@ foreach(target fuzz_config fuzz_sweep fuzz_checkpoint)
   target_link_options(${target} PRIVATE ${SAN})
   target_link_libraries(${target} PRIVATE fuzz_parsers)
 endforeach()
+target_link_libraries(fuzz_checkpoint PRIVATE fuzz_checks)

@@ -30,6 +30,7 @@
 #include "io/h5md.hpp"
 #include "io/progress.hpp"
 #include "io/results_h5.hpp"
+#include "io/run_dir_lock.hpp"
 #include "measure/sampler.hpp"
 #include "run/replica.hpp"
 #include "run/summary.hpp"
@@ -135,6 +136,7 @@ int analyze_command(const AnalyzeArgs& args) {
   check_run_dir(dir);
   const fs::path out = args.out_dir.empty() ? dir / "analysis" : fs::path(args.out_dir);
   check_out_dir(dir, out);
+  const RunDirLock lock(out);  // one writer per output directory (creates it)
   const Config config = load_config_file((dir / "config.toml").string(), args.overrides);
   const std::vector<fs::path> trajs = trajectories(dir, config);
 

@@ -13,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
 #include "io/results_h5.hpp"
+#include "io/run_dir_lock.hpp"
 
 namespace grangas::dsmc {
 
@@ -37,7 +38,7 @@ nlohmann::json flat_scalars(const nlohmann::json& summary) {
 int run_dsmc(const Config& config, const DsmcRunOptions& options) {
   namespace fs = std::filesystem;
   const fs::path dir = options.out_dir;
-  fs::create_directories(dir);
+  const RunDirLock lock(dir);  // creates dir; one process per run directory
   const std::string config_text = to_toml(config);
   write_file_atomic(dir / "config.toml", config_text);
   std::ofstream log_file(dir / "run.log", std::ios::app);

@@ -11,6 +11,7 @@ set(GRANGAS_IO_SOURCES
   config_tables.cpp
   config_toml.cpp
   progress.cpp
+  run_dir_lock.cpp
 )
 # --- results (owner: results_h5): append sources here, e.g. list(APPEND GRANGAS_IO_SOURCES results_h5.cpp) ---
 list(APPEND GRANGAS_IO_SOURCES results_h5.cpp h5_file.cpp)

@@ -10,6 +10,7 @@
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -17,7 +18,9 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
+#include "io/run_dir_lock.hpp"
 #include "run/checkpoint.hpp"
+#include "run/checkpoint_checks.hpp"
 #include "run/plan.hpp"
 #include "run/replica.hpp"
 #include "run/stop.hpp"
@@ -62,7 +65,14 @@ void log_header(RunLog& log, const Config& config, const RunPlan& plan) {
 std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::path& dir, uint32_t k,
                                              std::vector<std::string>& warnings) {
   const auto r = uint32_t(config.run.replicas);
-  std::optional<LoadedCheckpoint> c = load_checkpoint(replica_dir(dir, k, r));
+  const RunPlan plan = make_plan(config);
+  auto meaning = [&](const ReplicaState& s) {
+    // A checkpoint of another configuration is refused as such (below), not as nonsense.
+    Config saved = parse_config(s.config_toml);
+    saved.output = config.output;
+    if (saved == config) check_checkpoint_meaning(s, config, plan, k);
+  };
+  std::optional<LoadedCheckpoint> c = load_checkpoint(replica_dir(dir, k, r), meaning);
   if (!c) return c;
   for (const std::string& w : c->warnings)
     warnings.push_back("warning: " + w + "; using the previous checkpoint");
@@ -145,7 +155,14 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
     for (unsigned t = 0; t < threads; ++t) pool.emplace_back(worker);
     for (std::thread& t : pool) t.join();
   }
-  bar.finish();
+  bool all_done = true;
+  for (const ReplicaState& st : states) all_done = all_done && st.phase == ReplicaPhase::Done;
+  bool failed = false;
+  for (const std::exception_ptr& e : errors) failed = failed || bool(e);
+  if (all_done && !failed)
+    bar.finish();
+  else
+    bar.interrupt(failed ? "failed" : "interrupted");  // never "done" (issue 13)
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
   return states;
@@ -154,6 +171,12 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
 int run_dir(const Config& config, const RunOptions& options) {
   const fs::path dir = options.out_dir;
   const RunPlan plan = make_plan(config);
+  // One process per run directory (and per replica directory, which mpirun ranks lock alone).
+  const auto r = uint32_t(config.run.replicas);
+  RunDirLock lock(dir);
+  std::vector<std::unique_ptr<RunDirLock>> replica_locks;
+  for (uint32_t k = 0; r > 1 && k < r; ++k)
+    replica_locks.push_back(std::make_unique<RunDirLock>(replica_dir(dir, k, r)));
   // Everything that can refuse the run happens before the first byte is written.
   std::vector<std::string> warnings;
   std::vector<std::optional<LoadedCheckpoint>> resume(uint32_t(config.run.replicas));
@@ -219,6 +242,8 @@ int resume_simulation(const RunOptions& options) {
 ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t replica,
                             bool quiet) {
   const RunPlan plan = make_plan(config);
+  // mpirun ranks share the run directory: each locks the directory of its replica.
+  const RunDirLock lock(replica_dir(dir, replica, uint32_t(config.run.replicas)));
   prepare_run_dir(config, dir);
   std::vector<std::string> warnings;
   std::optional<LoadedCheckpoint> resume = load_replica(config, dir, replica, warnings);
@@ -231,6 +256,7 @@ ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t 
 
 PoolOutcome finish_run(const Config& config, const fs::path& dir, bool quiet) {
   const RunPlan plan = make_plan(config);
+  const RunDirLock lock(dir);
   RunLog log(dir / "run.log", !quiet);
   std::vector<ReplicaState> reps;
   std::vector<std::string> warnings;
