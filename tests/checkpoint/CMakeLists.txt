@@ -13,3 +13,7 @@ grangas_add_test(test_locks SOURCES test_locks.cpp LIBS grangas_run ${HDF5_C_LIB
 target_include_directories(test_locks PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(test_locks PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
 add_dependencies(test_locks grangas)
+grangas_add_test(test_checkpoint_meaning SOURCES test_checkpoint_meaning.cpp LIBS grangas_run ${HDF5_C_LIBRARIES})
+target_include_directories(test_checkpoint_meaning PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(test_checkpoint_meaning PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
+add_dependencies(test_checkpoint_meaning grangas)

@@ -1,0 +1,126 @@
+// Checkpoints checked for meaning after the checksum (issue 13 item 5): a checkpoint with a
+// valid checksum but a data-set count of 100,000 (config: 2), a NaN position, a position
+// outside the box, two overlapping spheres, a particle too many, an infinite velocity, a time
+// before the start, or an engine state that is not that of its particles, is refused, and the
+// previous checkpoint is used; with no sensible checkpoint left the resume is refused (exit 2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+
+#include "checkpoint/process_util.hpp"
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "run/checkpoint.hpp"
+#include "run/checkpoint_checks.hpp"
+#include "run/run.hpp"
+
+namespace grangas {
+namespace {
+
+using namespace testing_util;
+
+const char* kConfig = R"(
+[system]
+n_particles = 64
+restitution = 0.8
+[run]
+equilibration = 2
+data_sets = 2
+data_set_interval = 5
+seed = 8
+)";
+
+class Meaning : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(::testing::TempDir()) /
+           ("grangas_meaning_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    config_ = parse_config(kConfig);
+    plan_ = make_plan(config_);
+    run_replica_in(config_, dir_, 0, true);  // a finished replica: its final checkpoint
+    good_ = decode_checkpoint(slurp(dir_ / kCheckpointFile), "good");
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::function<void(const ReplicaState&)> checker() const {
+    return [this](const ReplicaState& s) { check_checkpoint_meaning(s, config_, plan_, 0); };
+  }
+  // Writes `bad` as the newest checkpoint over the good one as the previous.
+  void install(const ReplicaState& bad) {
+    write_file_atomic(dir_ / kCheckpointPrevFile, encode_checkpoint(good_));
+    write_file_atomic(dir_ / kCheckpointFile, encode_checkpoint(bad));
+  }
+  fs::path dir_;
+  Config config_;
+  RunPlan plan_;
+  ReplicaState good_;
+};
+
+TEST_F(Meaning, TheRunsOwnCheckpointPasses) {
+  EXPECT_NO_THROW(check_checkpoint_meaning(good_, config_, plan_, 0));
+  EXPECT_FALSE(good_.engine_state.empty());
+}
+
+TEST_F(Meaning, EachNonsenseIsRefusedAndThePreviousCheckpointUsed) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<std::pair<std::string, std::function<void(ReplicaState&)>>> cases = {
+      {"data sets", [](ReplicaState& s) { s.data_sets = 100000; }},
+      {"not finite", [&](ReplicaState& s) { s.pos[5].y = nan; }},
+      {"not finite", [&](ReplicaState& s) { s.vel[7].x = inf; }},
+      {"outside the box", [&](ReplicaState& s) { s.pos[3].z = plan_.box_length + 0.25; }},
+      {"outside the box", [&](ReplicaState& s) { s.pos[3].x = -1e-3; }},
+      {"overlap",
+       [](ReplicaState& s) {
+         s.pos[10] = s.pos[11] + Vec3{0.5, 0, 0};
+       }},
+      {"particles",
+       [](ReplicaState& s) {
+         s.pos.push_back(s.pos[0]);
+         s.vel.push_back(s.vel[0]);
+       }},
+      {"times", [](ReplicaState& s) { s.time = -1; }},
+      // The high byte of particle 3's x in the engine state (a 200-byte header, then 104 bytes
+      // per particle, position first): the state no longer matches the stored particles.
+      {"engine state", [](ReplicaState& s) { s.engine_state[200 + 104 * 3 + 7] ^= 0x10; }},
+      {"seed", [](ReplicaState& s) { s.seed += 1; }},
+  };
+  for (const auto& [what, mutate] : cases) {
+    ReplicaState bad = good_;
+    mutate(bad);
+    // The overlap case must stay inside the box to test the overlap check alone.
+    for (Vec3& p : bad.pos)
+      for (int d = 0; d < 3; ++d)
+        if (what == "overlap" && p[d] >= plan_.box_length) p[d] -= plan_.box_length;
+    install(bad);
+    const auto loaded = load_checkpoint(dir_, checker());
+    ASSERT_TRUE(loaded) << what;
+    EXPECT_EQ(loaded->file.filename(), kCheckpointPrevFile) << what;
+    EXPECT_FALSE(loaded->newest_ok) << what;
+    ASSERT_EQ(loaded->warnings.size(), 1u) << what;
+    EXPECT_NE(loaded->warnings[0].find("fails the meaning checks"), std::string::npos)
+        << loaded->warnings[0];
+    EXPECT_LT(loaded->warnings[0].size(), 400u) << loaded->warnings[0];
+  }
+}
+
+TEST_F(Meaning, NoSensibleCheckpointLeftIsBadInput) {
+  ReplicaState bad = good_;
+  bad.data_sets = 100000;
+  write_file_atomic(dir_ / kCheckpointFile, encode_checkpoint(bad));
+  write_file_atomic(dir_ / kCheckpointPrevFile, encode_checkpoint(bad));
+  EXPECT_THROW(load_checkpoint(dir_, checker()), InputError);
+  // The binary: one line, exit 2.
+  EXPECT_EQ(run({GRANGAS_EXE, "run", "--resume", dir_.string(), "--quiet"}, dir_ / "r.log"), 2);
+  const std::string err = slurp(dir_ / "r.log");
+  EXPECT_NE(err.find("fails the meaning checks"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+}  // namespace
+}  // namespace grangas
