@@ -136,7 +136,6 @@ int analyze_command(const AnalyzeArgs& args) {
   check_run_dir(dir);
   const fs::path out = args.out_dir.empty() ? dir / "analysis" : fs::path(args.out_dir);
   check_out_dir(dir, out);
-  const RunDirLock lock(out);  // one writer per output directory (creates it)
   const Config config = load_config_file((dir / "config.toml").string(), args.overrides);
   const std::vector<fs::path> trajs = trajectories(dir, config);
 
@@ -179,7 +178,8 @@ int analyze_command(const AnalyzeArgs& args) {
                          {"frames", frames},
                          {"overrides", args.overrides},
                          {"measure", config_json(config)["measure"]}};
-  fs::create_directories(out);
+  // One writer per output directory; taken here so that a refused analyze creates nothing.
+  const RunDirLock lock(out);  // creates out
   const std::string config_text = to_toml(config);
   write_results_h5((out / "results.h5").string(), sampler, config_text, run_scalars(summary));
   write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
