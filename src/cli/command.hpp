@@ -9,13 +9,15 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 
+#include "core/exit_codes.hpp"
+
 namespace grangas::cli {
 
-// Exit codes of the executable.
-inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;     // unexpected error (bug, I/O failure)
-inline constexpr int kExitInputError = 2;  // bad command line, config key or value
-inline constexpr int kExitCollapse = 3;    // inelastic collapse despite the guard
+// Exit codes of the executable: core/exit_codes.hpp.
+using grangas::kExitCollapse;
+using grangas::kExitFailure;
+using grangas::kExitInputError;
+using grangas::kExitOk;
 
 struct Command {
   CLI::App* app = nullptr;   // the subcommand; parsed() tells whether it was chosen

@@ -181,7 +181,8 @@ int analyze_command(const AnalyzeArgs& args) {
   // One writer per output directory; taken here so that a refused analyze creates nothing.
   const RunDirLock lock(out);  // creates out
   const std::string config_text = to_toml(config);
-  write_results_h5((out / "results.h5").string(), sampler, config_text, run_scalars(summary));
+  write_results_h5((out / "results.h5").string(), sampler.results(), config_text,
+                   run_scalars(summary));
   write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
   if (!args.quiet) {
     std::cout << fmt::format("analyzed {} frames of {}\nwrote {} and {}\n", frames,

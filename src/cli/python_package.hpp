@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/exit_codes.hpp"
 
 extern char** environ;
 
@@ -65,8 +66,8 @@ inline std::filesystem::path package_root() {
 }
 
 inline std::filesystem::path examples_root() {
-  auto p = locate("GRANGAS_EXAMPLES_PATH", "examples", GRANGAS_EXAMPLES_SOURCE_DIR,
-                  "paper/quick.json");
+  auto p =
+      locate("GRANGAS_EXAMPLES_PATH", "examples", GRANGAS_EXAMPLES_SOURCE_DIR, "paper/quick.json");
   if (!p) {
     throw InputError(std::string("cannot find the example configurations (looked in "
                                  "$GRANGAS_EXAMPLES_PATH, ../share/grangas/examples and ") +
@@ -116,7 +117,8 @@ inline int run_module(const std::vector<std::string>& args) {
   sigaddset(&defaults, SIGINT);
   posix_spawnattr_setsigdefault(&attr, &defaults);
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF);
-  struct sigaction ignore {}, previous {};
+  struct sigaction ignore {
+  }, previous{};
   ignore.sa_handler = SIG_IGN;
   sigemptyset(&ignore.sa_mask);
   sigaction(SIGINT, &ignore, &previous);
@@ -138,8 +140,8 @@ inline int run_module(const std::vector<std::string>& args) {
   }
   sigaction(SIGINT, &previous, nullptr);
   if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 1;
+  if (WIFSIGNALED(status)) return interrupted_exit_code(WTERMSIG(status));
+  return kExitFailure;
 }
 
 }  // namespace grangas::cli::python

@@ -59,7 +59,7 @@ int run_dsmc(const Config& config, const DsmcRunOptions& options) {
   DsmcResult r = simulate_dsmc(config, cb);
   if (bar) bar->finish();
   if (r.sampler.data_sets() > 0)
-    write_results_h5((dir / "results.h5").string(), r.sampler, config_text,
+    write_results_h5((dir / "results.h5").string(), r.sampler.results(), config_text,
                      flat_scalars(r.summary));
   write_file_atomic(dir / "summary.json", r.summary.dump(2) + "\n");
   log(fmt::format("wrote {}", (dir / "summary.json").string()));

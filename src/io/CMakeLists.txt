@@ -22,9 +22,9 @@ target_link_libraries(grangas_io
   PRIVATE tomlplusplus::tomlplusplus)
 # results.h5 writer (owner: results_h5)
 target_include_directories(grangas_io PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grangas_io PRIVATE ${HDF5_C_LIBRARIES})
+target_link_libraries(grangas_io PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 # --- trajectories (owner: h5md): H5MD writer/reader, extended XYZ / LAMMPS dumps, the run's output ---
-target_sources(grangas_io PRIVATE h5md.cpp h5md_reader.cpp h5md_detail.cpp xyz_dump.cpp
+target_sources(grangas_io PRIVATE h5md.cpp h5md_reader.cpp h5_ids.cpp xyz_dump.cpp
                                   trajectory_output.cpp)
 set_source_files_properties(trajectory_output.cpp PROPERTIES
                             COMPILE_DEFINITIONS GRANGAS_VERSION="${PROJECT_VERSION}")

@@ -57,6 +57,12 @@ class TempFile {
     // close() can report a delayed write error (e.g. on NFS); the data is then not safe.
     if (::close(fd) != 0) fail(errno, target_, "close");
   }
+  // For writers that reopen the file by name (HDF5): close it now, fsync it by name later.
+  void close_for_writer() {
+    if (::close(fd_) != 0) fail(errno, target_, "close");
+    fd_ = -1;
+  }
+  const std::filesystem::path& path() const { return path_; }
   void rename_over_target() {
     if (::rename(path_.c_str(), target_.c_str()) != 0) fail(errno, target_, "rename");
     renamed_ = true;
@@ -87,6 +93,23 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view bytes
   tmp.write_all(bytes);
   tmp.sync_and_close();
   tmp.rename_over_target();
+  sync_directory(path);
+}
+
+void write_file_atomic_with(const std::filesystem::path& path,
+                            const std::function<void(const std::filesystem::path&)>& write) {
+  if (path.filename().empty()) fail(EISDIR, path, "path names no file");
+  TempFile tmp(path);
+  tmp.close_for_writer();
+  write(tmp.path());
+  fsync_path(tmp.path(), false);
+  tmp.rename_over_target();
+  sync_directory(path);
+}
+
+void publish_file(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  fsync_path(tmp, false);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail(errno, path, "rename");
   sync_directory(path);
 }
 

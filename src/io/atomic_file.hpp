@@ -4,6 +4,7 @@
 // and a crash or full disk leaves the old file as it was.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <string_view>
 
 namespace grangas {
@@ -14,6 +15,17 @@ namespace grangas {
 // removed, `path` is untouched, and std::system_error names `path` and the step
 // that failed. The directory must exist.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
+
+// The same for a writer that creates the file by name itself (HDF5): `write(tmp)` fills the
+// temporary file `tmp` (already created, empty, in the directory of `path`); it is then
+// fsynced and renamed over `path`, and the directory fsynced. If `write` throws, the temporary
+// is removed, `path` is untouched and the exception propagates.
+void write_file_atomic_with(const std::filesystem::path& path,
+                            const std::function<void(const std::filesystem::path& tmp)>& write);
+
+// For files written in place over a long time under a temporary name (trajectory .part files):
+// fsyncs `tmp`, renames it over `path` and fsyncs the directory. Throws std::system_error.
+void publish_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
 
 // fsync a file (directory = false) or a directory, for writers that build a file under a
 // temporary name themselves (HDF5) and rename it; throws std::system_error naming `p`.

@@ -2,6 +2,7 @@
 #include "io/h5_file.hpp"
 
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <stdexcept>
 
@@ -89,38 +90,71 @@ int64_t File::group(const std::string& path) {
   return groups_.back().second.get();
 }
 
-void File::write_2d(const std::string& grp, const std::string& name,
-                    const std::vector<std::vector<double>>& rows) {
-  const hsize_t r = rows.size(), c = rows.empty() ? 0 : rows[0].size();
+namespace {
+
+std::vector<double> flatten(const std::vector<std::vector<double>>& rows, const std::string& what) {
+  const std::size_t c = rows.empty() ? 0 : rows[0].size();
   std::vector<double> flat;
-  flat.reserve(r * c);
+  flat.reserve(rows.size() * c);
   for (const auto& row : rows) {
-    if (row.size() != c) throw std::runtime_error("HDF5: ragged rows for " + join(grp, name));
+    if (row.size() != c) throw std::runtime_error("HDF5: ragged rows for " + what);
     flat.insert(flat.end(), row.begin(), row.end());
   }
-  const hsize_t dims[2] = {r, c};
-  Handle space(H5Screate_simple(2, dims, nullptr), Handle::Kind::Dataspace);
-  check(space.get(), "create dataspace for " + join(grp, name));
-  Handle ds(H5Dcreate2(group(grp), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                       H5P_DEFAULT, H5P_DEFAULT),
+  return flat;
+}
+
+}  // namespace
+
+void File::write_array(const std::string& grp, const std::string& name, int rank,
+                       const unsigned long long* dims, const std::vector<double>& flat,
+                       bool integer) {
+  const std::string what = join(grp, name);
+  hsize_t d[2] = {0, 0};
+  for (int i = 0; i < rank; ++i) d[i] = dims[i];
+  Handle space(H5Screate_simple(rank, d, nullptr), Handle::Kind::Dataspace);
+  check(space.get(), "create dataspace for " + what);
+  Handle ds(H5Dcreate2(group(grp), name.c_str(), integer ? H5T_STD_I64LE : H5T_IEEE_F64LE,
+                       space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
             Handle::Kind::Dataset);
-  check(ds.get(), "create dataset " + join(grp, name));
-  if (!flat.empty())
+  check(ds.get(), "create dataset " + what);
+  if (flat.empty()) return;
+  if (!integer) {
     check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()),
-          "write " + join(grp, name));
+          "write " + what);
+    return;
+  }
+  std::vector<int64_t> ints(flat.size());
+  for (std::size_t i = 0; i < flat.size(); ++i) {
+    ints[i] = static_cast<int64_t>(flat[i]);
+    if (static_cast<double>(ints[i]) != flat[i]) {
+      throw std::runtime_error("HDF5: " + what + " holds a value that is not an integer");
+    }
+  }
+  check(H5Dwrite(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, ints.data()),
+        "write " + what);
+}
+
+void File::write_2d(const std::string& grp, const std::string& name,
+                    const std::vector<std::vector<double>>& rows) {
+  const unsigned long long dims[2] = {rows.size(), rows.empty() ? 0 : rows[0].size()};
+  write_array(grp, name, 2, dims, flatten(rows, join(grp, name)), false);
+}
+
+void File::write_2d_int(const std::string& grp, const std::string& name,
+                        const std::vector<std::vector<double>>& rows) {
+  const unsigned long long dims[2] = {rows.size(), rows.empty() ? 0 : rows[0].size()};
+  write_array(grp, name, 2, dims, flatten(rows, join(grp, name)), true);
 }
 
 void File::write_1d(const std::string& grp, const std::string& name, const std::vector<double>& v) {
-  const hsize_t dims[1] = {v.size()};
-  Handle space(H5Screate_simple(1, dims, nullptr), Handle::Kind::Dataspace);
-  check(space.get(), "create dataspace for " + join(grp, name));
-  Handle ds(H5Dcreate2(group(grp), name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT,
-                       H5P_DEFAULT, H5P_DEFAULT),
-            Handle::Kind::Dataset);
-  check(ds.get(), "create dataset " + join(grp, name));
-  if (!v.empty())
-    check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-          "write " + join(grp, name));
+  const unsigned long long dims[1] = {v.size()};
+  write_array(grp, name, 1, dims, v, false);
+}
+
+void File::write_1d_int(const std::string& grp, const std::string& name,
+                        const std::vector<double>& v) {
+  const unsigned long long dims[1] = {v.size()};
+  write_array(grp, name, 1, dims, v, true);
 }
 
 void File::write_scalar(const std::string& grp, const std::string& name, double v) {
@@ -143,6 +177,23 @@ void File::write_string(const std::string& grp, const std::string& name, const s
   const char* p = text.c_str();
   check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, &p),
         "write " + join(grp, name));
+}
+
+void File::write_strings(const std::string& grp, const std::string& name,
+                         const std::vector<std::string>& v) {
+  std::vector<const char*> p;
+  for (const std::string& s : v) p.push_back(s.c_str());
+  Handle type = string_type();
+  const hsize_t n = v.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), Handle::Kind::Dataspace);
+  check(space.get(), "create dataspace for " + join(grp, name));
+  Handle ds(H5Dcreate2(group(grp), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                       H5P_DEFAULT),
+            Handle::Kind::Dataset);
+  check(ds.get(), "create dataset " + join(grp, name));
+  if (!p.empty())
+    check(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()),
+          "write " + join(grp, name));
 }
 
 int64_t File::open_object(const std::string& object, Handle& holder) {
@@ -182,6 +233,19 @@ void File::attr_double(const std::string& object, const std::string& name, doubl
 void File::attr_int(const std::string& object, const std::string& name, int64_t v) {
   Handle holder;
   write_attr(open_object(object, holder), name, H5T_NATIVE_INT64, &v, object);
+}
+
+void File::make_scale(const std::string& scale, const std::string& dim_name) {
+  Handle holder;
+  check(H5DSset_scale(open_object(scale, holder), dim_name.c_str()),
+        "make " + scale + " a dimension scale");
+}
+
+void File::attach_scale(const std::string& dataset, const std::string& scale, unsigned dim) {
+  Handle d, sc;
+  const int64_t did = open_object(dataset, d);
+  check(H5DSattach_scale(did, open_object(scale, sc), dim),
+        "attach scale " + scale + " to " + dataset);
 }
 
 }  // namespace grangas::h5

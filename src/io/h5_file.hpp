@@ -1,6 +1,10 @@
 // io/h5_file.hpp — a thin RAII layer over the HDF5 C API (1.10): a file, groups created on
-// demand, double datasets (1D/2D/scalar) and string / double attributes. Every failure throws
-// std::runtime_error naming the object, so the caller never sees an HDF5 error stack half-done.
+// demand, double and int64 datasets (1D/2D/scalar), string / double / int attributes and
+// dimension scales (libhdf5_hl's H5DS, which h5py, xarray and HDFView read as coordinates), and
+// the raw-id helpers of the H5MD writer and reader (h5_ids.cpp). The one HDF5 layer of grangas:
+// results.h5, trajectory.h5 and sweep.h5 are all written through it. Every
+// failure throws std::runtime_error naming the object, so the caller never sees an HDF5 error stack
+// half-done.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -40,19 +44,73 @@ class File {
   void write_1d(const std::string& group, const std::string& name, const std::vector<double>& v);
   void write_2d(const std::string& group, const std::string& name,
                 const std::vector<std::vector<double>>& rows);
+  // Integer data (exact integers held as doubles by the samplers) stored as int64.
+  void write_1d_int(const std::string& group, const std::string& name,
+                    const std::vector<double>& v);
+  void write_2d_int(const std::string& group, const std::string& name,
+                    const std::vector<std::vector<double>>& rows);
   void write_scalar(const std::string& group, const std::string& name, double v);
   void write_string(const std::string& group, const std::string& name, const std::string& text);
+  // A 1D dataset of variable-length UTF-8 strings.
+  void write_strings(const std::string& group, const std::string& name,
+                     const std::vector<std::string>& v);
 
   // Attributes on the object at `object` (a group or dataset path, "" = root).
   void attr_string(const std::string& object, const std::string& name, const std::string& v);
   void attr_double(const std::string& object, const std::string& name, double v);
   void attr_int(const std::string& object, const std::string& name, int64_t v);
 
+  // Makes the 1D dataset `scale` a dimension scale named `dim_name`, and ties dimension `dim`
+  // of `dataset` to it.
+  void make_scale(const std::string& scale, const std::string& dim_name);
+  void attach_scale(const std::string& dataset, const std::string& scale, unsigned dim);
+
  private:
   int64_t open_object(const std::string& object, Handle& holder);
+  void write_array(const std::string& group, const std::string& name, int rank,
+                   const unsigned long long* dims, const std::vector<double>& flat, bool integer);
   std::string path_;
   Handle file_;
   std::vector<std::pair<std::string, Handle>> groups_;
 };
+
+// --- On raw ids (callers include <hdf5.h>): what the H5MD writer and reader need beyond File:
+// integer-array and fixed-length string-array attributes (H5MD's `version`, `boundary`), a fixed
+// int64 dataset, extendable datasets grown row by row, and whole / row-wise reads.
+// Throws std::runtime_error("HDF5: cannot <what>") for a negative id or status.
+void ensure(int64_t id_or_status, const std::string& what);
+
+// Owns an HDF5 property list (h5::Handle has no kind for them).
+struct PropList {
+  explicit PropList(int64_t i) : id(i) {}
+  ~PropList();
+  PropList(const PropList&) = delete;
+  PropList& operator=(const PropList&) = delete;
+  int64_t id;
+};
+
+// Attribute `name` on object `obj`: int32 array / fixed-length ASCII string array; a single
+// value gives a scalar attribute (H5MD's `dimension`, `name`).
+void attr_ints(int64_t obj, const std::string& name, const std::vector<int32_t>& values);
+void attr_strings(int64_t obj, const std::string& name, const std::vector<std::string>& values);
+
+// A fixed 1D int64 dataset `name` in group `loc`.
+void write_fixed_i64(int64_t loc, const std::string& name, const std::vector<int64_t>& v);
+
+// An extendable dataset `name` in `loc` of shape [0 x tail...], chunks [chunk0 x chunk...].
+void create_extendable(int64_t loc, const std::string& name, int64_t type,
+                       const std::vector<uint64_t>& tail, uint64_t chunk0,
+                       const std::vector<uint64_t>& chunk);
+// Grows dataset `ds` to row + 1 rows along dimension 0 and writes `data` (one row) at `row`.
+void append_row(int64_t ds, uint64_t row, int64_t mem_type, const void* data,
+                const std::string& what);
+
+// Reading (loc: a file or group id; names relative to it).
+bool exists(int64_t loc, const std::string& path);  // every component of `path` exists
+std::vector<uint64_t> dims(int64_t loc, const std::string& dataset);
+std::vector<double> read_f64(int64_t loc, const std::string& dataset);  // whole dataset
+std::vector<int64_t> read_i64(int64_t loc, const std::string& dataset);
+// Row `row` (index along dimension 0) of a dataset of rank >= 1, as doubles.
+std::vector<double> read_row_f64(int64_t loc, const std::string& dataset, uint64_t row);
 
 }  // namespace grangas::h5

@@ -16,13 +16,12 @@
 
 #include "io/atomic_file.hpp"
 #include "io/h5_file.hpp"
-#include "io/h5md_detail.hpp"
 #include "io/snapshot_order.hpp"
 
 namespace grangas {
 
 using h5::Handle;
-using namespace h5md_detail;
+using namespace h5;
 
 namespace {
 
@@ -245,9 +244,7 @@ void H5mdWriter::close() {
   if (m.broken)
     throw std::runtime_error("H5MD: a frame failed to write; the trajectory is kept as " +
                              m.part.string() + " and " + m.path.string() + " is not written");
-  fsync_path(m.part, false);
-  std::filesystem::rename(m.part, m.path);
-  fsync_path(m.path.has_parent_path() ? m.path.parent_path() : std::filesystem::path("."), true);
+  publish_file(m.part, m.path);
 }
 
 }  // namespace grangas

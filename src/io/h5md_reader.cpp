@@ -9,12 +9,11 @@
 
 #include "io/h5_file.hpp"
 #include "io/h5md.hpp"
-#include "io/h5md_detail.hpp"
 
 namespace grangas {
 
 using h5::Handle;
-using namespace h5md_detail;
+using namespace h5;
 
 struct H5mdReader::Impl {
   std::string path;

@@ -1,14 +1,9 @@
 // io/results_h5.cpp — layout of results.h5 and its atomic replacement.
 #include "io/results_h5.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <chrono>
+#include <algorithm>
 #include <filesystem>
-#include <stdexcept>
-#include <system_error>
-#include <thread>
+#include <map>
 
 #include "io/atomic_file.hpp"
 #include "io/h5_file.hpp"
@@ -22,43 +17,85 @@ void put_meta(h5::File& f, const std::string& object, const measure::Meta& m) {
   f.attr_string(object, "equation", m.equation);
 }
 
+void put_run_scalars(h5::File& f, const nlohmann::json& extra) {
+  f.group("run");
+  if (!extra.is_object()) return;
+  for (const auto& [key, v] : extra.items()) {
+    if (v.is_boolean()) {
+      f.attr_int("run", key, v.get<bool>() ? 1 : 0);
+    } else if (v.is_number_integer()) {
+      f.attr_int("run", key, v.get<int64_t>());
+    } else if (v.is_number()) {
+      f.attr_double("run", key, v.get<double>());
+    } else if (v.is_string()) {
+      f.attr_string("run", key, v.get<std::string>());
+    } else {
+      f.attr_string("run", key, v.dump());
+    }
+  }
+}
+
+// One curve: its datasets carry the attributes, and dimension scales tie them to the data set
+// index (rows of per_set) and to the curve's axis (when the lengths agree).
+void put_curve(h5::File& f, const measure::ResultCurve& c, size_t data_sets,
+               const std::map<std::string, size_t>& axis_sizes) {
+  const std::string g = c.group + "/" + c.name;
+  if (c.integer) {
+    f.write_2d_int(g, "per_set", c.per_set);
+  } else {
+    f.write_2d(g, "per_set", c.per_set);
+  }
+  f.write_1d(g, "mean", c.mean);
+  f.write_1d(g, "std", c.std);
+  f.write_1d_int(g, "count", c.count);
+  put_meta(f, g, c.meta);
+  f.attr_string(g, "axis", c.axis);
+  f.attr_int(g, "data_sets", int64_t(c.per_set.size()));
+  const std::string std_is = "sample standard deviation over data sets (paper's error bars)";
+  f.attr_string(g, "std_is", std_is);
+  for (const char* d : {"per_set", "mean", "std"}) put_meta(f, g + "/" + d, c.meta);
+  f.attr_string(g + "/std", "std_is", std_is);
+  f.attr_string(g + "/count", "quantity", "data sets contributing to each entry");
+  f.attr_string(g + "/count", "units", "1");
+  if (c.per_set.size() == data_sets && data_sets > 0) {
+    f.attach_scale(g + "/per_set", "data_sets/data_set", 0);
+  }
+  const std::string axis = c.group + "/" + c.axis;
+  const auto it = axis_sizes.find(axis);
+  if (c.axis.empty() || it == axis_sizes.end() || it->second != c.mean.size()) return;
+  for (const char* d : {"mean", "std", "count"}) f.attach_scale(g + "/" + d, axis, 0);
+  if (!c.per_set.empty()) f.attach_scale(g + "/per_set", axis, 1);
+}
+
 void write_contents(h5::File& f, const measure::ResultSet& rs, const std::string& config_toml,
                     const nlohmann::json& extra) {
   f.attr_string("", "format", "grangas results");
-  f.attr_int("", "format_version", 1);
+  f.attr_int("", "format_version", 2);
   f.attr_string("", "paper", "S. J. Moon, M. D. Shattuck, J. B. Swift, PRE 64, 031303 (2001)");
   f.attr_string("", "summary_json", rs.summary.dump());
   f.write_string("", "config_toml", config_toml);
   f.attr_string("config_toml", "quantity", "resolved run configuration (TOML)");
-  f.group("run");
-  if (extra.is_object()) {
-    for (const auto& [key, v] : extra.items()) {
-      if (v.is_boolean()) {
-        f.attr_int("run", key, v.get<bool>() ? 1 : 0);
-      } else if (v.is_number()) {
-        f.attr_double("run", key, v.get<double>());
-      } else if (v.is_string()) {
-        f.attr_string("run", key, v.get<std::string>());
-      } else {
-        f.attr_string("run", key, v.dump());
-      }
-    }
-  }
+  put_run_scalars(f, extra);
+  // The data set index: the rows of every per_set that has one row per data set.
+  size_t data_sets = 0;
+  for (const auto& c : rs.curves) data_sets = std::max(data_sets, c.per_set.size());
+  std::vector<double> index(data_sets);
+  for (size_t i = 0; i < data_sets; ++i) index[i] = double(i);
+  f.write_1d_int("data_sets", "data_set", index);
+  f.make_scale("data_sets/data_set", "data_set");
+  put_meta(f, "data_sets/data_set", {"data set index, in time order", "1", "Sec. II"});
+  std::map<std::string, size_t> axis_sizes;
   for (const auto& a : rs.axes) {
-    f.write_1d(a.group, a.name, a.values);
+    if (a.integer) {
+      f.write_1d_int(a.group, a.name, a.values);
+    } else {
+      f.write_1d(a.group, a.name, a.values);
+    }
+    f.make_scale(a.group + "/" + a.name, a.name);
     put_meta(f, a.group + "/" + a.name, a.meta);
+    axis_sizes[a.group + "/" + a.name] = a.values.size();
   }
-  for (const auto& c : rs.curves) {
-    const std::string g = c.group + "/" + c.name;
-    f.write_2d(g, "per_set", c.per_set);
-    f.write_1d(g, "mean", c.mean);
-    f.write_1d(g, "std", c.std);
-    f.write_1d(g, "count", c.count);
-    put_meta(f, g, c.meta);
-    f.attr_string(g, "axis", c.axis);
-    f.attr_string(g, "std_is", "sample standard deviation over data sets (paper's error bars)");
-    f.attr_int(g, "data_sets", int64_t(c.per_set.size()));
-  }
+  for (const auto& c : rs.curves) put_curve(f, c, data_sets, axis_sizes);
   for (const auto& s : rs.scalars) {
     f.write_scalar(s.group, s.name, s.value);
     put_meta(f, s.group + "/" + s.name, s.meta);
@@ -69,27 +106,11 @@ void write_contents(h5::File& f, const measure::ResultSet& rs, const std::string
 
 void write_results_h5(const std::string& path, const measure::ResultSet& results,
                       const std::string& config_toml, const nlohmann::json& extra) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  // Unique per process, thread and moment, so concurrent writers never share a temporary.
-  const auto nonce = std::to_string(::getpid()) + "-" +
-                     std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())) +
-                     "-" +
-                     std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp-" + nonce);
-  try {
+  write_file_atomic_with(path, [&](const std::filesystem::path& tmp) {
     h5::File f(tmp.string());
     write_contents(f, results, config_toml, extra);
     f.close();
-    fsync_path(tmp, false);
-    fs::rename(tmp, target);
-  } catch (...) {
-    std::error_code ec;
-    fs::remove(tmp, ec);
-    throw;
-  }
-  fsync_path(dir, true);
+  });
 }
 
 }  // namespace grangas

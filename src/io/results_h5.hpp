@@ -4,19 +4,21 @@
 // The file appears atomically: it is written under a temporary name in the same directory,
 // fsynced, then renamed over `path`.
 //
-// Layout (see docs/measurements.md):
+// Layout, format_version 2 (docs/measurements.md):
 //   /                       attrs: format, format_version, summary_json, paper
 //   /config_toml            string dataset, the resolved TOML passed in by the caller
-//   /run                    attrs: the extra scalars (numbers, strings, bools)
-//   /<group>/<axis>         1D axis datasets (c, c_edges, k, r, r_edges, r_exact, ...)
-//   /<group>/<curve>/{per_set [M x n], mean, std, count}   attrs: quantity, units, equation, axis
+//   /run                    attrs: the extra scalars (integers as int64, numbers, strings)
+//   /data_sets/data_set     int64 0..M-1, the dimension scale of every per_set's first axis
+//   /<group>/<axis>         1D axis datasets (c, k, r, ...), each a dimension scale
+//   /<group>/<curve>/{per_set [M x n], mean, std, count [n]}: curve dimensions tied to the
+//                           axis by dimension scales; quantity, units, equation on each dataset
 //   /<group>/<scalar>       scalar datasets with the same attributes
+// Integers (counts, N, k) are stored as int64.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "measure/result_set.hpp"
-#include "measure/sampler.hpp"
 
 namespace grangas {
 
@@ -25,13 +27,5 @@ namespace grangas {
 void write_results_h5(const std::string& path, const measure::ResultSet& results,
                       const std::string& config_toml,
                       const nlohmann::json& extra_scalars = nlohmann::json::object());
-
-// The run driver's form. Inline so that grangas_io does not link grangas_measure: the caller,
-// which owns the Sampler, links both.
-inline void write_results_h5(const std::string& path, const measure::Sampler& sampler,
-                             const std::string& config_toml,
-                             const nlohmann::json& extra_scalars = nlohmann::json::object()) {
-  write_results_h5(path, sampler.results(), config_toml, extra_scalars);
-}
 
 }  // namespace grangas

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "io/atomic_file.hpp"
 #include "io/h5md.hpp"
 #include "io/xyz_dump.hpp"
 
@@ -92,7 +93,7 @@ void TrajectoryOutput::close() {
   closed_ = true;
   if (h5md_) h5md_->close();
   for (const auto* p : {&xyz_, &lammps_})
-    if (!p->empty()) std::filesystem::rename(part(*p), *p);
+    if (!p->empty()) publish_file(part(*p), *p);
 }
 
 std::vector<std::filesystem::path> TrajectoryOutput::files() const {

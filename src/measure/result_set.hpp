@@ -19,6 +19,7 @@ struct ResultAxis {
   std::string group, name;  // dataset /group/name
   std::vector<double> values;
   Meta meta;
+  bool integer = false;  // the values are integers (written as int64)
 };
 
 struct ResultCurve {
@@ -27,6 +28,7 @@ struct ResultCurve {
   Meta meta;
   std::vector<std::vector<double>> per_set;  // [data set][entry]
   std::vector<double> mean, std, count;
+  bool integer = false;  // per_set holds integers (written as int64; mean and std stay doubles)
 };
 
 struct ResultScalar {

@@ -1,7 +1,7 @@
 // measure/sampler.hpp — the measurement front end. A run driver does
 //   measure::Sampler s(config.measure, box_length);
 //   for each data set: s.add(snapshot);
-//   s.summary_json();  write_results_h5(path, s, config_toml_text, extra_scalars);
+//   s.summary_json();  write_results_h5(path, s.results(), config_toml_text, extra_scalars);
 // and `grangas analyze DIR` does the same from stored snapshots. A DSMC solver (no positions)
 // sets measure.correlations = false and passes snapshots with empty `pos`.
 //

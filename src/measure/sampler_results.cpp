@@ -23,6 +23,7 @@ ResultSet Sampler::results() const {
                             {"granular temperature T = <|v - <v>|^2>/3", "m (sigma/time)^2", eq6}));
   rs.curves.push_back(
       curve("data_sets", "n_particles", "", n_particles_, {"particles N", "1", ""}));
+  rs.curves.back().integer = true;
 
   rs.axes.push_back({"distribution",
                      "c",
@@ -47,7 +48,7 @@ ResultSet Sampler::results() const {
 
   std::vector<double> k(cfg_.sonine_order);
   for (int i = 0; i < cfg_.sonine_order; ++i) k[i] = i + 1;
-  rs.axes.push_back({"sonine", "k", k, {"Sonine order k", "1", "Eq. 8"}});
+  rs.axes.push_back({"sonine", "k", k, {"Sonine order k", "1", "Eq. 8"}, true});
   rs.curves.push_back(
       curve("sonine", "orthogonality", "k", son_orth_,
             {"a_k = <S_k(c^2)> 2^k k!/(2k+1)!!, mean over particles", "1", "Eq. 20"}));
@@ -90,7 +91,8 @@ ResultSet Sampler::results() const {
   rs.axes.push_back({"correlation",
                      "contact_kind",
                      {0, 1},
-                     {"0 = pre-collisional, 1 = post-collisional", "1", ""}});
+                     {"0 = pre-collisional, 1 = post-collisional", "1", ""},
+                     true});
   rs.curves.push_back(curve(
       "correlation", "contact_per_set", "contact_kind", contact_set_,
       {"5th-order polynomial through 1 < r < 2 at r = sigma, per data set", units, "Fig. 14-15"}));

@@ -110,7 +110,8 @@ PoolOutcome pool_replicas(const Config& config, const RunPlan& plan,
     const nlohmann::json measured_json = sampler.summary_json();
     for (const auto& [key, value] : measured_json.items())
       if (!summary.contains(key)) summary[key] = value;
-    write_results_h5((dir / "results.h5").string(), sampler, config_text, run_scalars(summary));
+    write_results_h5((dir / "results.h5").string(), sampler.results(), config_text,
+                     run_scalars(summary));
   }
   write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
   log(fmt::format("wrote {}", (dir / "summary.json").string()));

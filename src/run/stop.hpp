@@ -4,6 +4,7 @@
 // equilibration-stage) boundaries, write a checkpoint there and exit with 128 + the signal number.
 // The flag is the process's one global, as a signal handler needs.
 #pragma once
+#include "core/exit_codes.hpp"  // interrupted_exit_code
 
 namespace grangas {
 
@@ -15,10 +16,6 @@ int stop_signal();
 // Asks the runs of this process to stop at their next boundary (tests, the MPI master).
 void request_stop(int signal_number);
 void clear_stop();  // tests
-// The exit code of a run stopped by `signal_number`: 128 + signal (130 SIGINT, 143 SIGTERM).
-inline int interrupted_exit_code(int signal_number) {
-  return 128 + signal_number;
-}
 const char* signal_name(int signal_number);
 
 }  // namespace grangas

@@ -42,7 +42,7 @@ int run_replicas_mpi(const Config& config, const RunOptions& options) {
     PointOutcome outcome;
     if (t.rank() == 0) prepare_run_dir(config, options.out_dir);
     const int sig = schedule_runs(t, runs, [&](size_t, const PointOutcome& o) { outcome = o; });
-    if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : 0;
+    if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : kExitOk;
     if (sig != 0 && outcome.status == "pending") {
       std::cerr << fmt::format(
           "grangas: interrupted by {}; checkpoints written; resume with: mpirun ... grangas run "
@@ -75,7 +75,7 @@ int run_sweep_mpi(const SweepSpec& spec, const SweepOptions& options) {
       if (!options.quiet)
         std::cerr << point_line(spec.points[i].name, o, ++done, rows.size()) << '\n';
     });
-    if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : 0;
+    if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : kExitOk;
     write_sweep_table(options.out_dir, spec, rows);
     const int code = sweep_exit_code(rows);
     if (code >= 128)

@@ -5,11 +5,13 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <deque>
 #include <future>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "core/exit_codes.hpp"
 #include "run/checkpoint.hpp"
 #include "run/replica.hpp"
 #include "run/run.hpp"
@@ -125,7 +127,8 @@ class Master {
  private:
   void handle(const Unit& u, const UnitResult& r) {
     if (r.status == "interrupted") {
-      request_stop(r.exit_code > 128 ? r.exit_code - 128 : 15);
+      const int sig = signal_of_exit_code(r.exit_code);
+      request_stop(sig != 0 ? sig : SIGTERM);
       return;
     }
     if (failed_[u.run]) return;

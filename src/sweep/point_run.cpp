@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/errors.hpp"
+#include "core/exit_codes.hpp"
 #include "io/atomic_file.hpp"
 #include "run/run.hpp"
 #include "run/stop.hpp"
@@ -15,9 +16,9 @@ namespace grangas {
 namespace fs = std::filesystem;
 
 int exit_code_of(const std::exception& e) {
-  if (dynamic_cast<const InputError*>(&e) != nullptr) return 2;
-  if (dynamic_cast<const CollapseError*>(&e) != nullptr) return 3;
-  return 1;
+  if (dynamic_cast<const InputError*>(&e) != nullptr) return kExitInputError;
+  if (dynamic_cast<const CollapseError*>(&e) != nullptr) return kExitCollapse;
+  return kExitFailure;
 }
 
 PointOutcome outcome_of_summary(const nlohmann::json& summary, int exit_code) {
@@ -25,9 +26,10 @@ PointOutcome outcome_of_summary(const nlohmann::json& summary, int exit_code) {
   o.summary = summary;
   o.status = summary.value("status", std::string("failed"));
   o.exit_code = summary.contains("exit_code") ? summary["exit_code"].get<int>() : exit_code;
-  if (o.status == "ok") o.exit_code = 0;
+  if (o.status == "ok") o.exit_code = kExitOk;
   if (summary.contains("error") && summary["error"].is_string()) o.error = summary["error"];
-  if (o.status != "ok" && o.exit_code == 0) o.exit_code = 3;  // a run's own failure: collapse
+  // A run's own failure: collapse.
+  if (o.status != "ok" && o.exit_code == kExitOk) o.exit_code = kExitCollapse;
   return o;
 }
 

@@ -55,10 +55,10 @@ std::vector<PointOutcome> open_sweep_dir(const SweepSpec& spec, const std::strin
 int sweep_exit_code(const std::vector<PointOutcome>& rows) {
   for (const PointOutcome& r : rows)
     if (r.status == "interrupted" || r.status == "pending")
-      return stop_signal() ? interrupted_exit_code(stop_signal()) : 1;
+      return stop_signal() ? interrupted_exit_code(stop_signal()) : kExitFailure;
   for (const PointOutcome& r : rows)
-    if (r.status != "ok") return 1;
-  return 0;
+    if (r.status != "ok") return kExitFailure;
+  return kExitOk;
 }
 
 std::string point_line(const std::string& name, const PointOutcome& o, size_t done, size_t total) {

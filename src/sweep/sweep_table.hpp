@@ -4,9 +4,9 @@
 // "sonine.a2.mean"), leaving out wall-clock fields so that the table of a sweep does not
 // depend on how or where it ran. Written as sweep.csv and sweep.h5, each atomically.
 //
-// sweep.h5: /point, /status, /error (strings), /exit_code, /grid/<key> (strings: the TOML
+// sweep.h5: /point, /status, /error (strings), /exit_code (int64), /grid/<key> (strings: the TOML
 // value), /values/<column> (float64, NaN where a point has no such number); root attribute
-// sweep_toml (the sweep file) and format = "grangas-sweep", format_version = 1.
+// sweep_toml (the sweep file) and format = "grangas-sweep", format_version = 2 (an integer).
 #pragma once
 #include <filesystem>
 #include <map>

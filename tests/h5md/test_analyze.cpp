@@ -16,8 +16,8 @@
 
 #include "h5md/trajectory_fixture.hpp"
 #include "io/config.hpp"
+#include "io/h5_file.hpp"
 #include "io/h5md.hpp"
-#include "io/h5md_detail.hpp"
 #include "measure/sampler.hpp"
 
 namespace grangas {
@@ -132,7 +132,7 @@ TEST_F(Analyze, HonoursAChangedSpeedBin) {
   // results.h5 has the coarse bins: speed_max / speed_bin = 30 of them.
   const hid_t f = H5Fopen((out / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
-  EXPECT_EQ(h5md_detail::dims(f, "distribution/c"), (std::vector<uint64_t>{30}));
+  EXPECT_EQ(h5::dims(f, "distribution/c"), (std::vector<uint64_t>{30}));
   H5Fclose(f);
 }
 

@@ -10,8 +10,8 @@
 #include <string>
 
 #include "h5md/trajectory_fixture.hpp"
+#include "io/h5_file.hpp"
 #include "io/h5md.hpp"
-#include "io/h5md_detail.hpp"
 
 namespace grangas {
 namespace {
@@ -86,7 +86,7 @@ TEST_F(H5md, WritesTheH5mdMetadataMdanalysisNeeds) {
   w.append(test::shuffled_frame(10, 5.0, 0), 40);
   w.append(test::shuffled_frame(10, 5.0, 1), 41);
   w.close();
-  using namespace h5md_detail;
+  using namespace h5;
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);
   int32_t version[2] = {0, 0};

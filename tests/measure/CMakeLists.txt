@@ -6,5 +6,5 @@ grangas_add_test(test_measure_correlation
   LIBS grangas_measure)
 grangas_add_test(test_measure_sampler
   SOURCES test_sampler.cpp test_results_h5.cpp
-  LIBS grangas_measure grangas_io ${HDF5_C_LIBRARIES})
+  LIBS grangas_measure grangas_io ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 target_include_directories(test_measure_sampler PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

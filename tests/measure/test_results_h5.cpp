@@ -1,10 +1,12 @@
 // results.h5: layout, attributes, config text, extra scalars, atomic replacement.
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <hdf5_hl.h>
 
 #include <filesystem>
 
 #include "io/results_h5.hpp"
+#include "measure/sampler.hpp"
 #include "measure/synthetic.hpp"
 
 namespace grangas {
@@ -32,8 +34,9 @@ TEST(ResultsH5, WritesCurvesWithAttributesAtomically) {
   for (int d = 0; d < 2; ++d) s.add(test::wave_snapshot(2000, 16.0, 1, 0.5, 1.0, 20 + d));
   const std::string path = (dir / "results.h5").string();
   const std::string toml = "[measure]\nspeed_bin = 0.1\n";
-  write_results_h5(path, s, toml, {{"collision_rate", 1.5}, {"engine", "ed"}, {"ok", true}});
-  write_results_h5(path, s, toml, {{"collision_rate", 2.5}});  // replaces the first file
+  write_results_h5(path, s.results(), toml,
+                   {{"collision_rate", 1.5}, {"engine", "ed"}, {"ok", true}});
+  write_results_h5(path, s.results(), toml, {{"collision_rate", 2.5}});  // replaces the first file
   int entries = 0;
   for (const auto& e : fs::directory_iterator(dir)) ++entries, (void)e;
   EXPECT_EQ(entries, 1);  // no temporary left behind
@@ -73,6 +76,69 @@ TEST(ResultsH5, WritesCurvesWithAttributesAtomically) {
   H5Tclose(t);
   H5Dclose(c);
   EXPECT_NE(read_string_attr(f, "summary_json").find("sonine_recursion"), std::string::npos);
+  H5Fclose(f);
+  fs::remove_all(dir);
+}
+
+H5T_class_t type_class(hid_t f, const char* ds) {
+  hid_t d = H5Dopen2(f, ds, H5P_DEFAULT);
+  hid_t t = H5Dget_type(d);
+  const H5T_class_t c = H5Tget_class(t);
+  H5Tclose(t);
+  H5Dclose(d);
+  return c;
+}
+
+// Dimension `dim` of dataset `ds` is tied to the dimension scale `scale`.
+bool attached(hid_t f, const char* ds, const char* scale, unsigned dim) {
+  hid_t d = H5Dopen2(f, ds, H5P_DEFAULT);
+  hid_t s = H5Dopen2(f, scale, H5P_DEFAULT);
+  const bool ok = H5DSis_scale(s) > 0 && H5DSis_attached(d, s, dim) > 0;
+  H5Dclose(s);
+  H5Dclose(d);
+  return ok;
+}
+
+// What readers need without tricks: integers as integers, dimension scales tying each curve to
+// its axis and to the data set index, attributes on the datasets themselves.
+TEST(ResultsH5, IntegersAndDimensionScales) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("grangas_h5ds_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  measure::MeasureParams cfg;
+  cfg.r_max = 5;
+  measure::Sampler s(cfg, 16.0);
+  for (int d = 0; d < 3; ++d) s.add(test::wave_snapshot(2000, 16.0, 1, 0.5, 1.0, 30 + d));
+  const std::string path = (dir / "results.h5").string();
+  write_results_h5(path, s.results(), "", {{"n_particles", 2000}, {"collision_rate", 1.5}});
+  hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  EXPECT_EQ(type_class(f, "data_sets/n_particles/per_set"), H5T_INTEGER);
+  EXPECT_EQ(type_class(f, "data_sets/temperature/per_set"), H5T_FLOAT);
+  EXPECT_EQ(type_class(f, "distribution/f/count"), H5T_INTEGER);
+  EXPECT_EQ(type_class(f, "sonine/k"), H5T_INTEGER);
+  EXPECT_EQ(type_class(f, "data_sets/data_set"), H5T_INTEGER);
+  hid_t run = H5Gopen2(f, "run", H5P_DEFAULT);
+  hid_t a = H5Aopen(run, "n_particles", H5P_DEFAULT);
+  hid_t at = H5Aget_type(a);
+  EXPECT_EQ(H5Tget_class(at), H5T_INTEGER);
+  int64_t n = 0;
+  H5Aread(a, H5T_NATIVE_INT64, &n);
+  EXPECT_EQ(n, 2000);
+  H5Tclose(at);
+  H5Aclose(a);
+  H5Gclose(run);
+  EXPECT_TRUE(attached(f, "distribution/f/mean", "distribution/c", 0));
+  EXPECT_TRUE(attached(f, "distribution/f/std", "distribution/c", 0));
+  EXPECT_TRUE(attached(f, "distribution/f/per_set", "distribution/c", 1));
+  EXPECT_TRUE(attached(f, "distribution/f/per_set", "data_sets/data_set", 0));
+  EXPECT_TRUE(attached(f, "sonine/orthogonality/mean", "sonine/k", 0));
+  EXPECT_TRUE(attached(f, "correlation/pre/mean", "correlation/r_exact", 0));
+  EXPECT_TRUE(attached(f, "correlation/parallel/per_set", "correlation/r", 1));
+  EXPECT_FALSE(attached(f, "correlation/parallel/mean", "correlation/r_exact", 0));
+  hid_t d = H5Dopen2(f, "correlation/parallel/mean", H5P_DEFAULT);
+  EXPECT_NE(read_string_attr(d, "equation").find("Eq. 23-25"), std::string::npos);
+  H5Dclose(d);
   H5Fclose(f);
   fs::remove_all(dir);
 }

@@ -1,6 +1,5 @@
-// io/h5md_detail.cpp — HDF5 helpers of the H5MD writer and reader (C API, HDF5 1.10).
-#include "io/h5md_detail.hpp"
-
+// io/h5_ids.cpp — the raw-id half of io/h5_file.hpp: attributes, extendable datasets and reads
+// for the H5MD writer and reader (C API, HDF5 1.10).
 #include <hdf5.h>
 
 #include <algorithm>
@@ -8,9 +7,7 @@
 
 #include "io/h5_file.hpp"
 
-namespace grangas::h5md_detail {
-
-using h5::Handle;
+namespace grangas::h5 {
 
 void ensure(int64_t id_or_status, const std::string& what) {
   if (id_or_status < 0) throw std::runtime_error("HDF5: cannot " + what);
@@ -170,4 +167,4 @@ std::vector<double> read_row_f64(int64_t loc, const std::string& dataset, uint64
   return v;
 }
 
-}  // namespace grangas::h5md_detail
+}  // namespace grangas::h5
