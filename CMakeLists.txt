@@ -23,7 +23,19 @@ find_package(HDF5 REQUIRED COMPONENTS C HL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
+
+# `cmake --install build` (default prefix /usr/local): bin/grangas, the MPI plugin in
+# lib/grangas (where the executable looks for it), and share/grangas/{python,examples}, which the
+# CLI finds relative to its own executable (../share/grangas), so it works from any directory.
+install(TARGETS grangas RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET grangas_mpi)
+  install(TARGETS grangas_mpi LIBRARY DESTINATION lib/grangas)
+endif()
+install(DIRECTORY python/grangas_plots DESTINATION share/grangas/python
+        PATTERN "__pycache__" EXCLUDE PATTERN "*.pyc" EXCLUDE)
+install(DIRECTORY examples/ DESTINATION share/grangas/examples)
 if(GRANGAS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# tests/install/install_test.sh BUILD_DIR — installs the build into a temporary prefix and, from a
+# directory outside the source tree, runs the installed `grangas run` on a tiny config and
+# `grangas figures` on its output. Other checks of the installed tree (e.g. `import grangas`)
+# can be appended below; $PREFIX and $WORK are the prefix and the scratch directory.
+set -euo pipefail
+BUILD=$(cd "$1" && pwd)
+WORK=$(mktemp -d /tmp/grangas-install-test.XXXXXX)
+trap 'rm -rf "$WORK"' EXIT
+PREFIX=$WORK/prefix
+cmake --install "$BUILD" --prefix "$PREFIX" > "$WORK/install.log"
+test -x "$PREFIX/bin/grangas"
+test -f "$PREFIX/share/grangas/python/grangas_plots/__main__.py"
+test -f "$PREFIX/share/grangas/examples/paper/quick.json"
+cd "$WORK"   # outside the source and build trees
+unset GRANGAS_PLOTS_PATH GRANGAS_EXAMPLES_PATH
+"$PREFIX/bin/grangas" run --set system.n_particles=500 --set run.data_sets=4 --quiet --out run
+test -f run/summary.json && test -f run/results.h5
+# The installed share/grangas/python comes before the source tree in the lookup order.
+MPLBACKEND=Agg "$PREFIX/bin/grangas" figures run --out figs > figures.log 2>&1 || {
+  cat figures.log; exit 1; }
+ls figs | grep -q . || { echo "no figures written"; exit 1; }
+echo "install test: ok ($PREFIX)"
