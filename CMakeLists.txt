@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.22)
+cmake_minimum_required(VERSION 3.25)  # find_program VALIDATOR; Debian 12 has 3.25.1
 project(grangas VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -20,6 +20,27 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
+# The Python interpreter of `grangas figures` / `reproduce` and the Python tests, baked in once
+# (override: -DPython3_EXECUTABLE=...). Without an override, the first python3 on PATH that can
+# import the figures' modules wins: a pyenv python3 without numpy earlier on PATH is skipped.
+function(grangas_python_has_modules result candidate)
+  execute_process(COMMAND ${candidate} -c "import numpy, h5py, matplotlib"
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT rc EQUAL 0)
+    set(${result} FALSE PARENT_SCOPE)
+  endif()
+endfunction()
+if(NOT Python3_EXECUTABLE)
+  find_program(GRANGAS_PYTHON3 NAMES python3 VALIDATOR grangas_python_has_modules)
+  if(GRANGAS_PYTHON3)
+    set(Python3_EXECUTABLE ${GRANGAS_PYTHON3})
+  endif()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+# Where the installed `grangas` Python package goes, relative to the prefix: the dist-packages
+# directory Debian's python3 searches (/usr/local/lib/python3/dist-packages for /usr/local).
+set(GRANGAS_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
+    "install directory of the grangas Python package, relative to CMAKE_INSTALL_PREFIX")
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 

@@ -1,5 +1,5 @@
 // cli/python_package.hpp — runs the plotting package `grangas_plots` (python/grangas_plots) with
-// /usr/bin/python3 for `grangas figures` and `grangas reproduce`.
+// the Python interpreter found at configure time for `grangas figures` and `grangas reproduce`.
 //
 // The package is looked up in this order: $GRANGAS_PLOTS_PATH (a directory holding
 // grangas_plots/), <executable dir>/../share/grangas/python (an installed tree), and the source
@@ -27,7 +27,8 @@ extern char** environ;
 
 namespace grangas::cli::python {
 
-inline constexpr const char* kInterpreter = "/usr/bin/python3";
+// The interpreter CMake found (find_package(Python3), override -DPython3_EXECUTABLE).
+inline constexpr const char* kInterpreter = GRANGAS_PYTHON_EXECUTABLE;
 inline constexpr const char* kModule = "grangas_plots";
 
 // The running executable (/proc/self/exe resolved), for launching runs of the same binary.
@@ -76,7 +77,7 @@ inline std::filesystem::path examples_root() {
   return *p;
 }
 
-// Runs `/usr/bin/python3 -m grangas_plots ARGS...` with the package on PYTHONPATH and returns
+// Runs `<interpreter> -m grangas_plots ARGS...` with the package on PYTHONPATH and returns
 // its exit code (128 + signal if it was killed). Throws if the interpreter cannot be started.
 // While it runs, this process ignores SIGINT: Ctrl-C reaches the whole foreground group, and
 // Python (and the runs it launched, which checkpoint first) decide how to stop; the child gets

@@ -1,8 +1,8 @@
 # Tests of `grangas figures`, `grangas reproduce` and the plotting package python/grangas_plots
-# (docs/figures.md), run by /usr/bin/python3 against the real executable on tiny runs made by the
+# (docs/figures.md), run by the configured Python3_EXECUTABLE against the real executable on tiny runs made by the
 # fixture figures.make_runs (N = 500, 4 data sets). The Chromium test skips (exit code 77) only
 # when /usr/bin/chromium is absent.
-set(FIG_PY /usr/bin/python3)
+set(FIG_PY ${Python3_EXECUTABLE})
 set(FIG_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(FIG_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
 

@@ -16,6 +16,6 @@ add_executable(h5md_fixture h5md_fixture.cpp)
 target_link_libraries(h5md_fixture PRIVATE grangas_io)
 target_include_directories(h5md_fixture PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
 add_test(NAME h5md_mdanalysis
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_mdanalysis.py
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_mdanalysis.py
                  $<TARGET_FILE:h5md_fixture>)
 set_tests_properties(h5md_mdanalysis PROPERTIES LABELS ci SKIP_RETURN_CODE 77 TIMEOUT 300)
