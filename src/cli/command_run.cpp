@@ -26,7 +26,6 @@ namespace grangas::cli {
 
 namespace {
 
-
 struct RunArgs {
   std::string config_path;
   std::string out_dir;
@@ -38,14 +37,20 @@ struct RunArgs {
 
 int run_command(const RunArgs& args) {
   if (!args.resume_dir.empty()) {
-    if (!args.config_path.empty() || !args.out_dir.empty() || !args.overrides.empty() || args.dry_run)
-      throw InputError("--resume DIR takes the configuration from DIR/config.toml: give no "
-                       "CONFIG, --out, --set or --dry-run with it");
+    if (!args.config_path.empty() || !args.out_dir.empty() || args.dry_run)
+      throw InputError(
+          "--resume DIR takes the configuration from DIR/config.toml: give no "
+          "CONFIG, --out or --dry-run with it (--set run.data_sets=M adds data sets)");
     RunOptions options;
     options.out_dir = args.resume_dir;
     options.quiet = args.quiet;
     const Config config = load_run_config(options.out_dir);  // checks before anything runs
     install_stop_handlers();
+    if (!args.overrides.empty()) {
+      if (mpi_launched())
+        throw InputError("--resume DIR --set: extend the run without mpirun, then resume it there");
+      return extend_simulation(options, args.overrides);
+    }
     if (mpi_launched()) return run_replicas_mpi(config, options);
     return resume_simulation(options);
   }

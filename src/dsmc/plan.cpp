@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "theory/enskog.hpp"
+#include "theory/hcs.hpp"
 #include "theory/sonine_a3.hpp"
 #include "theory/sonine_theory.hpp"
 
@@ -35,7 +36,11 @@ DsmcPlan make_dsmc_plan(const Config& c) {
   p.chi = theory::chi(p.volume_fraction);
   const double e = p.restitution;
   // Maxwell: omega and zeta have no a2 factor (the rate does not see the relative speed).
-  p.a2_theory = p.kernel == Kernel::HardSpheres ? theory::a2_hs(3, e) : 0.0;
+  // Free cooling (run.protocol = "cooling") uses the HCS a2 (theory/hcs.hpp).
+  const bool cooling = c.run.protocol == "cooling";
+  p.a2_theory = p.kernel != Kernel::HardSpheres ? 0.0
+                : cooling                       ? theory::a2_hcs(3, e)
+                                                : theory::a2_hs(3, e);
   p.forced = c.forcing.kind == "white_noise";
   p.temperature = c.forcing.temperature;
   if (p.forced && c.forcing.strength) {

@@ -55,10 +55,21 @@ DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
                   solver.groups()));
   if (!plan.note.empty()) log("note: " + plan.note);
 
+  // run.protocol = "cooling": no noise, velocities rescaled to the start T after every step,
+  // so the run converges to the scaling state of the HCS (docs/cooling.md).
+  const bool scaled = config.run.protocol == "cooling";
+  auto advance = [&](uint64_t k) {
+    if (!scaled) return solver.advance(k);
+    for (uint64_t s = 0; s < k; ++s) {
+      solver.advance(1);
+      solver.rescale(std::sqrt(plan.temperature / solver.temperature()));
+    }
+  };
+  if (scaled) log("cooling protocol: scaled variables, T rescaled to the start value every step");
   // Equilibration in chunks of one data-set interval (for the progress line).
   for (uint64_t done = 0; done < plan.equilibration_steps;) {
     const uint64_t k = std::min(plan.steps_per_set, plan.equilibration_steps - done);
-    solver.advance(k);
+    advance(k);
     done += k;
     progress(double(done), fmt::format("equilibrating, T = {:.4f}", solver.temperature()));
   }
@@ -75,7 +86,7 @@ DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
   const SolverStats start = solver.stats();
   for (uint32_t k = 0; k < data_sets; ++k) {
     const SolverStats a = solver.stats();
-    solver.advance(plan.steps_per_set);
+    advance(plan.steps_per_set);
     const SolverStats& b = solver.stats();
     const double dt = plan.data_set_interval, n = plan.n;
     SetRecord s;

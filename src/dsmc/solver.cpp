@@ -144,4 +144,9 @@ Snapshot Solver::snapshot(double box_length) const {
   return s;
 }
 
+void Solver::rescale(double factor) {
+  for (Vec3& v : v_) v *= factor;
+  ke_ *= factor * factor;
+}
+
 }  // namespace grangas::dsmc

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "dsmc/simulate.hpp"
+#include "theory/hcs.hpp"
 #include "theory/report.hpp"
 
 namespace grangas::dsmc {
@@ -94,6 +95,19 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   const bool hs = p.kernel == Kernel::HardSpheres;
   j["dsmc"]["a2_theory"] = hs ? j["theory"]["a2_two_term"] : j["theory"]["a2_mm_exact"];
   j["dsmc"]["a2_theory_name"] = hs ? "a2_two_term" : "a2_mm_exact";
+  j["protocol"] = config.run.protocol;
+  if (config.run.protocol == "cooling") {
+    // The scaling state of free cooling (theory/hcs.hpp); the driven-state keys above do not
+    // apply to it. The cooling rate in the scaling state is the dissipation at T = target.
+    const theory::SonineTwoTerm two = theory::hcs_two_term_linear(p.restitution);
+    j["theory"]["a2_hcs"] = theory::a2_hcs(3, p.restitution);
+    j["theory"]["a2_hcs_two_term"] = two.a2;
+    j["theory"]["a3_hcs_two_term"] = two.a3;
+    j["dsmc"]["a2_theory"] = hs ? nlohmann::json(two.a2) : nlohmann::json(nullptr);
+    j["dsmc"]["a2_theory_name"] = hs ? "a2_hcs_two_term" : "none";
+    j["dsmc"]["scaled_cooling_rate"] =
+        j["energy_balance"]["dissipated_rate"].get<double>() / (1.5 * p.temperature);
+  }
   return j;
 }
 
@@ -110,7 +124,16 @@ std::string dsmc_summary_text(const nlohmann::json& j) {
   out += fmt::format("  collision frequency  {:.5f} +- {:.5f} (theory {:.5f})\n",
                      num("collision_frequency", "mean"), num("collision_frequency", "std"),
                      num("collision_frequency", "enskog"));
-  if (j.contains("sonine") && j["sonine"]["a2"]["mean"].is_number()) {
+  if (j.value("protocol", "") == "cooling" && j["sonine"]["a2"]["mean"].is_number()) {
+    out += fmt::format(
+        "  HCS scaling state: a2 = {:.5f} +- {:.5f} (s.e.), a3 = {:.5f}; theory: van Noije-Ernst "
+        "{:.5f}, two-term {:.5f} / {:.5f}\n",
+        j["sonine"]["a2"]["mean"].get<double>(),
+        j["dsmc"]["sonine_standard_error"].value("a2", 0.0),
+        j["sonine"].contains("a3") ? j["sonine"]["a3"]["mean"].get<double>() : 0.0,
+        j["theory"]["a2_hcs"].get<double>(), j["theory"]["a2_hcs_two_term"].get<double>(),
+        j["theory"]["a3_hcs_two_term"].get<double>());
+  } else if (j.contains("sonine") && j["sonine"]["a2"]["mean"].is_number()) {
     const auto& t = j["theory"];
     out += fmt::format(
         "  a2 (Eq. 20)          {:.5f} +- {:.5f} (s.e.; std {:.5f})\n"

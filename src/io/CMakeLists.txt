@@ -25,6 +25,7 @@ target_include_directories(grangas_io PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCL
 target_link_libraries(grangas_io PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
 # --- trajectories (owner: h5md): H5MD writer/reader, extended XYZ / LAMMPS dumps, the run's output ---
 target_sources(grangas_io PRIVATE h5md.cpp h5md_reader.cpp h5_ids.cpp xyz_dump.cpp
+                                  initial_state_file.cpp final_state.cpp
                                   trajectory_output.cpp)
-set_source_files_properties(trajectory_output.cpp PROPERTIES
+set_source_files_properties(trajectory_output.cpp final_state.cpp PROPERTIES
                             COMPILE_DEFINITIONS GRANGAS_VERSION="${PROJECT_VERSION}")

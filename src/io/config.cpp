@@ -21,6 +21,7 @@
 #include "io/config_reader.hpp"
 #include "io/config_schema.hpp"
 #include "io/config_tables.hpp"
+#include "io/initial_state_file.hpp"
 
 namespace grangas {
 
@@ -162,6 +163,47 @@ void resolve_system(const SystemGiven& g, SystemConfig& s) {
   }
 }
 
+// N and the box of system.initial come from the file. A config may repeat them (to_toml writes
+// the resolved values back) but a different value is refused by name.
+void resolve_initial(const SystemGiven& g, SystemConfig& s) {
+  const InitialState st = read_initial_state(s.initial);
+  const int64_t n = static_cast<int64_t>(st.pos.size());
+  const double l = st.box_length;
+  const double nu = static_cast<double>(n) * std::numbers::pi / (6.0 * l * l * l);
+  auto refuse = [&](const std::string& key, const std::string& value, const std::string& file) {
+    throw InputError(fmt::format(
+        "{} = {} disagrees with system.initial = \"{}\" ({}; N and the box come from the file: "
+        "leave it out)",
+        key, value, s.initial, file));
+  };
+  if (g.n_particles && *g.n_particles != n)
+    refuse("system.n_particles", std::to_string(*g.n_particles), fmt::format("{} particles", n));
+  if (g.box_length && *g.box_length != l)
+    refuse("system.box_length", format_number(*g.box_length), "box " + format_number(l));
+  if (g.volume_fraction && *g.volume_fraction != nu)
+    refuse("system.volume_fraction", format_number(*g.volume_fraction),
+           "volume fraction " + format_number(nu));
+  s.n_particles = n;
+  s.box_length = l;
+  s.volume_fraction = nu;
+  check_volume_fraction("system.volume_fraction", s.volume_fraction,
+                        fmt::format(" (from system.initial = \"{}\")", s.initial));
+}
+
+// Free cooling: no forcing and dissipation; one replica (the dynamics is deterministic, so
+// replicas from one initial state would repeat each other).
+void check_cooling(const Config& c) {
+  if (c.forcing.kind != "none")
+    throw InputError(fmt::format(
+        "forcing.kind = \"{}\" is not allowed with run.protocol = \"cooling\" (set it to none)",
+        c.forcing.kind));
+  if (!(c.system.restitution < 1))
+    throw InputError("system.restitution = 1 with run.protocol = \"cooling\": must be < 1");
+  if (c.run.replicas != 1)
+    throw InputError(fmt::format("run.replicas = {} with run.protocol = \"cooling\": must be 1",
+                                 c.run.replicas));
+}
+
 void resolve_kicked(int64_t n, ForcingConfig& f) {
   if (f.kicked == 0) {
     f.kicked = n % 2 == 0 ? n : n - 1;
@@ -226,7 +268,12 @@ Config parse_document(std::string_view text, std::string_view source,
   if (given.contains("system.n_particles")) sys.n_particles = c.system.n_particles;
   if (given.contains("system.volume_fraction")) sys.volume_fraction = c.system.volume_fraction;
   if (given.contains("system.box_length")) sys.box_length = c.system.box_length;
-  resolve_system(sys, c.system);
+  if (c.system.initial.empty()) {
+    resolve_system(sys, c.system);
+  } else {
+    resolve_initial(sys, c.system);
+  }
+  if (c.run.protocol == "cooling") check_cooling(c);
   resolve_kicked(c.system.n_particles, c.forcing);
   check_replicas(c.run);
   resolve_measure(given, c.system.box_length, c.measure);

@@ -23,6 +23,9 @@ struct SystemConfig {
   double volume_fraction = 0.214;  // nu = N pi sigma^3 / (6 L^3), allowed (0, 0.49] (fluid branch)
   double box_length = 0;           // L in sigma; resolved from N and nu when not given
   double restitution = 0.5;        // e in [0, 1]
+  // "FILE[:FRAME]": start from that frame of an H5MD or extended-XYZ file (io/
+  // initial_state_file.hpp); N and the box then come from the file and may not be set.
+  std::string initial;
   bool operator==(const SystemConfig&) const = default;
 };
 
@@ -44,6 +47,10 @@ struct RunConfig {
   // relative T drift allowed between the halves of the last equilibration window
   double drift_tolerance = 0.02;
   int64_t replicas = 1;  // R independent replicas whose data sets are pooled (docs/sweep.md)
+  // "steady" (the paper's protocol) | "cooling" (free cooling, docs/cooling.md)
+  std::string protocol = "steady";
+  double cooling_collisions = 100;  // cooling: collisions per particle to follow
+  int64_t cooling_samples = 60;     // cooling: samples, geometric in collisions per particle
   bool operator==(const RunConfig&) const = default;
 };
 

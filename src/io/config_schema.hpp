@@ -115,6 +115,9 @@ inline const Key<SystemConfig> kSystemKeys[] = {
    minimum(kMinBoxLength, " particle diameters (minimum-image convention and cell list)"),
    "L in particle diameters", "from N and ν"},
   {"restitution", &SystemConfig::restitution, "a number in [0, 1]", closed(0, 1), "e"},
+  // Read and checked in config.cpp (io/initial_state_file.hpp): N and the box then come from it.
+  {"initial", &SystemConfig::initial, "a file name \"FILE[:FRAME]\" (H5MD or extended XYZ)",
+   any(), "\"\": lattice start; or FILE[:FRAME] (docs/cooling.md)"},
 };
 
 inline const Key<ForcingConfig> kForcingKeys[] = {
@@ -147,6 +150,14 @@ inline const Key<RunConfig> kRunKeys[] = {
    "relative T drift"},
   {"replicas", &RunConfig::replicas, "an integer in [1, run.data_sets]", any(),
    "independent replicas, data sets pooled"},  // range needs data_sets: config.cpp
+  // Free cooling (docs/cooling.md); its coupled checks (forcing none, e < 1, R = 1): config.cpp.
+  {"protocol", &RunConfig::protocol, "one of: steady, cooling", one_of("steady, cooling"),
+   "steady | cooling"},
+  {"cooling_collisions", &RunConfig::cooling_collisions,
+   "a number in [1, 1e6] (collisions per particle)", closed(1, 1e6),
+   "cooling: collisions per particle"},
+  {"cooling_samples", &RunConfig::cooling_samples, "an integer in [2, 100000]",
+   closed(2, 100000, " (integer)"), "cooling: samples, geometric in collisions"},
 };
 
 inline const Key<EngineConfig> kEngineKeys[] = {

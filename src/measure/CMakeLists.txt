@@ -16,6 +16,7 @@ add_library(grangas_measure
   sampler_summary.cpp
   sampler_results.cpp
   sampler_state.cpp
+  cooling_observables.cpp
 )
 target_link_libraries(grangas_measure
   PUBLIC grangas_core nlohmann_json::nlohmann_json

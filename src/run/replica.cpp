@@ -10,9 +10,10 @@
 
 #include "core/errors.hpp"
 #include "core/random.hpp"
-#include "engine/initial_state.hpp"
+#include "io/final_state.hpp"
 #include "io/trajectory_output.hpp"
 #include "measure/sampler.hpp"
+#include "run/start_state.hpp"
 #include "run/stop.hpp"
 
 namespace grangas {
@@ -58,10 +59,12 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   rc.run.seed = st.seed;
   EngineParams ep = engine_params(plan, rc);
   if (resume && ep.forcing) ep.forcing->strength = st.strength;
-  Engine eng = !resume                    ? Engine(ep, lattice_positions(plan.n, plan.box_length),
-                                                   maxwellian_velocities(plan.n, plan.temperature, st.seed))
+  std::optional<StartState> start;
+  if (!resume) start = start_state(job.config, plan, st.seed);
+  Engine eng = !resume                    ? Engine(ep, start->pos, start->vel)
                : !st.engine_state.empty() ? Engine(ep, st.engine_state)
                                           : Engine(ep, st.pos, st.vel, st.time, st.kick_step);
+  start.reset();
   if (resume) eng.restore_stats(st.stats);
   st.engine_state.clear();  // up to date only when a checkpoint is written
   measure::Sampler sampler(job.config.measure, plan.box_length);
@@ -169,7 +172,10 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   }
   st.phase = ReplicaPhase::Done;
   trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpstrj)
-  checkpoint();        // the final one: everything the pooled summary needs
+  // final.h5: the state to seed the next run from (system.initial), in every replica's dir;
+  // before the final checkpoint, so a run that dies in between writes it again on resume.
+  write_final_state(job.dir, eng.snapshot(), st.config_toml, int64_t(st.sets.size()));
+  checkpoint();  // the final one: everything the pooled summary needs
   return st;
 }
 

@@ -21,6 +21,8 @@
 #include "io/run_dir_lock.hpp"
 #include "run/checkpoint.hpp"
 #include "run/checkpoint_checks.hpp"
+#include "run/cooling.hpp"
+#include "run/extend.hpp"
 #include "run/plan.hpp"
 #include "run/replica.hpp"
 #include "run/stop.hpp"
@@ -78,9 +80,11 @@ std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::pat
     warnings.push_back("warning: " + w + "; using the previous checkpoint");
   Config saved = parse_config(c->state.config_toml);
   saved.output = config.output;  // checkpoint and progress intervals may change on resume
+  saved.run.data_sets = config.run.data_sets;  // and the data sets may grow (run/extend.hpp)
   if (!(saved == config) || c->state.replica != k || c->state.replicas != r)
     throw InputError(fmt::format("checkpoint '{}' belongs to another configuration than '{}'",
                                  c->file.string(), (dir / "config.toml").string()));
+  extend_replica_state(c->state, config);
   return c;
 }
 
@@ -174,6 +178,8 @@ int run_dir(const Config& config, const RunOptions& options) {
   // One process per run directory (and per replica directory, which mpirun ranks lock alone).
   const auto r = uint32_t(config.run.replicas);
   RunDirLock lock(dir);
+  // Free cooling has no checkpoints: a resumed cooling run is run again from its start.
+  if (config.run.protocol == "cooling") return run_cooling(config, options);
   std::vector<std::unique_ptr<RunDirLock>> replica_locks;
   for (uint32_t k = 0; r > 1 && k < r; ++k)
     replica_locks.push_back(std::make_unique<RunDirLock>(replica_dir(dir, k, r)));
@@ -237,6 +243,18 @@ int run_simulation(const Config& config, const RunOptions& options) {
 
 int resume_simulation(const RunOptions& options) {
   return run_dir(load_run_config(options.out_dir), options);
+}
+
+int extend_simulation(const RunOptions& options, const std::vector<std::string>& overrides) {
+  const fs::path dir = options.out_dir;
+  load_run_config(dir);  // the usual refusals first (no directory, no config.toml)
+  const Config config = extended_config(dir, overrides);
+  // Every replica's checkpoint must accept the new count before config.toml changes.
+  std::vector<std::string> warnings;
+  for (uint32_t k = 0; k < uint32_t(config.run.replicas); ++k)
+    load_replica(config, dir, k, warnings);
+  write_file_atomic(dir / "config.toml", to_toml(config));
+  return run_dir(config, options);
 }
 
 ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t replica,

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "io/config.hpp"
 #include "run/pool.hpp"
@@ -34,6 +35,13 @@ int run_simulation(const Config& config, const RunOptions& options);
 // apart from the wall-clock fields. InputError if the directory holds no run or its
 // checkpoints are all corrupt or belong to another configuration.
 int resume_simulation(const RunOptions& options);
+
+// `--resume DIR --set ...`: resume_simulation with DIR/config.toml changed by the overrides,
+// which may only raise run.data_sets (or change the [output] intervals): a finished run measures
+// the added data sets, and the result equals bit for bit the run that asked for that many from
+// the start (run/extend.hpp). InputError naming any other key. config.toml is rewritten only
+// after every check passed.
+int extend_simulation(const RunOptions& options, const std::vector<std::string>& overrides);
 
 // --- building blocks for schedulers that spread replicas over processes (sweep, MPI) ---
 

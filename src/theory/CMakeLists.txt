@@ -5,6 +5,7 @@ add_library(grangas_theory
   sonine_theory.cpp
   report.cpp
   sonine_a3.cpp
+  hcs.cpp
 )
 target_link_libraries(grangas_theory
   PUBLIC grangas_core nlohmann_json::nlohmann_json

@@ -1,7 +1,7 @@
 # Tests of the trajectory formats (io/h5md, io/xyz_dump, io/trajectory_output) and of
 # `grangas analyze`; test_mdanalysis.py checks the files with MDAnalysis (skipped without it).
 grangas_add_test(test_h5md
-  SOURCES test_h5md.cpp test_xyz_dump.cpp
+  SOURCES test_h5md.cpp test_xyz_dump.cpp test_initial_state.cpp
   LIBS grangas_io ${HDF5_C_LIBRARIES})
 target_include_directories(test_h5md PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 

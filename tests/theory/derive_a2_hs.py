@@ -8,7 +8,7 @@ numerically. Run: python3 tests/theory/derive_a2_hs.py
 Collisional moments mu_p = -<Delta c1^p> (Delta averaged over both partners, common prefactors
 dropped) of f = phi(c) [1 + a2 S2(c^2)] to first order in a2, in centre-of-mass / relative
 coordinates c1,2 = C +- g/2 with weight exp(-2 C^2 - g^2/2); then the white-noise steady state
-mu4 = (d + 2) mu2 and, for comparison, the homogeneous cooling state mu4 = (d + 2)(1 + a2) mu2.
+mu4 = (d + 2) mu2 and the homogeneous cooling state mu4 = (d + 2)(1 + a2) mu2 (theory/hcs.hpp).
 """
 import sympy as sp
 
@@ -77,4 +77,8 @@ for d in (3, 2):
           '  == (1-e^2) Eq. 12:', sp.simplify(sol - formula * (1 + e)) == 0)
     hcs = sp.expand((mu[4] - (d + 2) * (1 + a2) * mu[2]) / ref)
     hcs = hcs.coeff(a2, 0) + a2 * hcs.coeff(a2, 1)
-    print('  cooling state a2 =', sp.factor(sp.solve(hcs, a2)[0]))
+    hsol = sp.factor(sp.solve(hcs, a2)[0])
+    hformula = 16 * (1 - e) * (1 - 2 * e**2) / (9 + 24 * d - (41 - 8 * d) * e + 30 * (1 - e) * e**2)
+    print('  cooling state a2 =', hsol, '  == theory/hcs a2_hcs:', sp.simplify(hsol - hformula) == 0)
+    print('  [mu4 - (d+2)(1+a2) mu2] / A =', sp.factor(hcs.coeff(a2, 0)), '+ a2 *',
+          sp.factor(hcs.coeff(a2, 1)))

@@ -1,0 +1,277 @@
+// io/initial_state_file.cpp — system.initial: one frame of H5MD or extended XYZ, checked (see
+// initial_state_file.hpp).
+#include "io/initial_state_file.hpp"
+
+#include <fmt/format.h>
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/errors.hpp"
+#include "io/h5md.hpp"
+
+namespace grangas {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw InputError(fmt::format("system.initial '{}': {}", path, why));
+}
+
+std::size_t pick_frame(const std::string& path, long long frame, std::size_t frames) {
+  if (frames == 0) fail(path, "holds no frames");
+  const long long f = frame < 0 ? static_cast<long long>(frames) + frame : frame;
+  if (f < 0 || f >= static_cast<long long>(frames))
+    fail(path, fmt::format("has no frame {} (it holds {} frames: 0..{}, or -1 for the last)", frame,
+                           frames, frames - 1));
+  return static_cast<std::size_t>(f);
+}
+
+// HDF5 prints its error stack to stderr by default; the refusal is our one line instead.
+class QuietHdf5 {
+ public:
+  QuietHdf5() {
+    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  }
+  ~QuietHdf5() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
+
+ private:
+  H5E_auto2_t func_ = nullptr;
+  void* data_ = nullptr;
+};
+
+InitialState read_h5md(const std::string& path, long long frame) {
+  InitialState s;
+  s.path = path;
+  const QuietHdf5 quiet;
+  try {
+    H5mdReader r(path);
+    s.frame = pick_frame(path, frame, r.frames());
+    const Snapshot snap = r.read(s.frame);
+    s.time = snap.time;
+    s.box_length = r.box_length();
+    const std::size_t n = snap.id.size();
+    s.pos.assign(n, Vec3{});
+    s.vel.assign(n, Vec3{});
+    std::vector<char> seen(n, 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const uint32_t id = snap.id[k];
+      if (id >= n || seen[id]) fail(path, "its particle ids are not 0..N-1, each once");
+      seen[id] = 1;
+      s.pos[id] = snap.pos[k];
+      s.vel[id] = snap.vel[k];
+    }
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    fail(path, e.what());
+  }
+  return s;
+}
+
+// The value of key="..." (or key=word) in an extended-XYZ comment line.
+std::optional<std::string> xyz_field(const std::string& line, const std::string& key) {
+  for (std::size_t at = line.find(key + "="); at != std::string::npos;
+       at = line.find(key + "=", at + 1)) {
+    if (at > 0 && line[at - 1] != ' ' && line[at - 1] != '\t') continue;
+    std::size_t b = at + key.size() + 1;
+    if (b < line.size() && line[b] == '"') {
+      const std::size_t e = line.find('"', b + 1);
+      if (e == std::string::npos) return std::nullopt;
+      return line.substr(b + 1, e - b - 1);
+    }
+    const std::size_t e = line.find_first_of(" \t", b);
+    return line.substr(b, e == std::string::npos ? std::string::npos : e - b);
+  }
+  return std::nullopt;
+}
+
+// Columns of pos and velo in the Properties field (name:type:count triples).
+void xyz_columns(const std::string& path, const std::string& props, int& pos, int& vel) {
+  std::vector<std::string> parts;
+  std::stringstream ss(props);
+  for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+  if (parts.size() % 3 != 0) fail(path, "its Properties field is not name:type:count triples");
+  pos = vel = -1;
+  int col = 0;
+  for (std::size_t k = 0; k < parts.size(); k += 3) {
+    const int count = std::atoi(parts[k + 2].c_str());
+    if (parts[k] == "pos" && count == 3) pos = col;
+    if ((parts[k] == "velo" || parts[k] == "vel" || parts[k] == "velocities") && count == 3)
+      vel = col;
+    col += count;
+  }
+  if (pos < 0 || vel < 0) fail(path, "its Properties give no pos:R:3 and velo:R:3 columns");
+}
+
+double xyz_box(const std::string& path, const std::string& comment) {
+  const auto lattice = xyz_field(comment, "Lattice");
+  if (!lattice) fail(path, "its comment line has no Lattice=\"...\" (the periodic box)");
+  std::stringstream ss(*lattice);
+  std::vector<double> m;
+  for (double x; ss >> x;) m.push_back(x);
+  if (m.size() != 9) fail(path, "its Lattice is not 9 numbers");
+  const bool cube = m[0] > 0 && m[0] == m[4] && m[0] == m[8] && m[1] == 0 && m[2] == 0 &&
+                    m[3] == 0 && m[5] == 0 && m[6] == 0 && m[7] == 0;
+  if (!cube) fail(path, "its Lattice is not a cube diag(L, L, L) (box mismatch)");
+  return m[0];
+}
+
+InitialState read_xyz(const std::string& path, long long frame) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot be opened");
+  // Frame offsets first (the default is the last frame).
+  std::vector<std::streampos> starts;
+  std::string line;
+  for (;;) {
+    const std::streampos at = in.tellg();
+    if (!std::getline(in, line)) break;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    char* end = nullptr;
+    const long long n = std::strtoll(line.c_str(), &end, 10);
+    if (n < 1 || (*end != '\0' && *end != '\r' && *end != ' '))
+      fail(path, fmt::format("frame {} does not start with a particle count", starts.size()));
+    starts.push_back(at);
+    for (long long k = 0; k <= n; ++k) {
+      if (!std::getline(in, line))
+        fail(path, fmt::format("is truncated: frame {} declares {} particles but ends after {}",
+                               starts.size() - 1, n, std::max(0LL, k - 1)));
+    }
+  }
+  InitialState s;
+  s.path = path;
+  s.frame = pick_frame(path, frame, starts.size());
+  in.clear();
+  in.seekg(starts[s.frame]);
+  std::getline(in, line);
+  const std::size_t n = std::stoull(line);
+  std::string comment;
+  std::getline(in, comment);
+  s.box_length = xyz_box(path, comment);
+  int pc = -1, vc = -1;
+  xyz_columns(path, xyz_field(comment, "Properties").value_or("species:S:1:pos:R:3"), pc, vc);
+  if (const auto t = xyz_field(comment, "Time")) s.time = std::strtod(t->c_str(), nullptr);
+  s.pos.resize(n);
+  s.vel.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::getline(in, line);
+    std::stringstream row(line);
+    std::vector<std::string> cols;
+    for (std::string w; row >> w;) cols.push_back(w);
+    if (int(cols.size()) < std::max(pc, vc) + 3)
+      fail(path, fmt::format("row {} of frame {} has {} columns", i, s.frame, cols.size()));
+    for (int k = 0; k < 3; ++k) {
+      s.pos[i][k] = std::strtod(cols[pc + k].c_str(), nullptr);
+      s.vel[i][k] = std::strtod(cols[vc + k].c_str(), nullptr);
+    }
+  }
+  return s;
+}
+
+void check_state(InitialState& s) {
+  const std::size_t n = s.pos.size();
+  if (n < 2) fail(s.path, fmt::format("holds {} particles (at least 2)", n));
+  const double l = s.box_length;
+  if (!(std::isfinite(l) && l >= 3.0))
+    fail(s.path, fmt::format("box length {} is below 3 particle diameters", l));
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) {
+      if (!std::isfinite(s.pos[i][k]) || !std::isfinite(s.vel[i][k]))
+        fail(s.path, fmt::format("particle {} has a non-finite position or velocity", i));
+      double& x = s.pos[i][k];
+      if (x < 0 || x >= l) {
+        x -= l * std::floor(x / l);
+        if (x >= l) x = 0;
+      }
+    }
+  }
+  const double nu = double(n) * M_PI / (6.0 * l * l * l);
+  if (!(nu <= 0.74048048969306104))
+    fail(s.path,
+         fmt::format("{} spheres do not fit a box of side {} (volume fraction {:.4g})", n, l, nu));
+  if (const auto o = find_overlap(s.pos, l, 1.0 - 1e-9))
+    fail(s.path, fmt::format("particles {} and {} overlap: distance {:.12g} < sigma = 1 (frame {})",
+                             o->a, o->b, o->distance, s.frame));
+}
+
+}  // namespace
+
+InitialSpec parse_initial_spec(const std::string& spec) {
+  InitialSpec out;
+  out.path = spec;
+  const std::size_t colon = spec.rfind(':');
+  if (colon != std::string::npos && colon + 1 < spec.size()) {
+    const std::string tail = spec.substr(colon + 1);
+    const std::size_t digits = tail[0] == '-' ? 1 : 0;
+    if (tail.size() > digits && std::all_of(tail.begin() + long(digits), tail.end(),
+                                            [](char c) { return std::isdigit(c); })) {
+      out.path = spec.substr(0, colon);
+      out.frame = std::stoll(tail);
+    }
+  }
+  if (out.path.empty()) throw InputError("system.initial = \"" + spec + "\" names no file");
+  return out;
+}
+
+InitialState read_initial_state(const std::string& spec) {
+  const InitialSpec sp = parse_initial_spec(spec);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(sp.path, ec)) fail(sp.path, "no such file");
+  std::ifstream probe(sp.path, std::ios::binary);
+  char magic[8] = {};
+  probe.read(magic, 8);
+  const bool hdf5 = probe.gcount() == 8 && std::string(magic, 8) == "\x89HDF\r\n\x1a\n";
+  const std::string ext = std::filesystem::path(sp.path).extension().string();
+  if (!hdf5 && (ext == ".h5" || ext == ".hdf5" || ext == ".h5md"))
+    fail(sp.path, "is not an HDF5 file (truncated or damaged?)");
+  InitialState s = hdf5 ? read_h5md(sp.path, sp.frame) : read_xyz(sp.path, sp.frame);
+  check_state(s);
+  return s;
+}
+
+std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box_length,
+                                        double min_distance) {
+  const double l = box_length;
+  const int m = std::max(3, int(std::floor(l / std::max(1.0, min_distance))));
+  const double w = l / m;
+  auto cell_of = [&](double x) { return std::min(m - 1, std::max(0, int(x / w))); };
+  // Counting sort of the particles by cell.
+  std::vector<uint32_t> start(std::size_t(m) * m * m + 1, 0), order(pos.size());
+  std::vector<uint32_t> cell(pos.size());
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    cell[i] = uint32_t((cell_of(pos[i].x) * m + cell_of(pos[i].y)) * m + cell_of(pos[i].z));
+    ++start[cell[i] + 1];
+  }
+  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
+  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+  for (std::size_t i = 0; i < pos.size(); ++i) order[fill[cell[i]]++] = uint32_t(i);
+  std::optional<OverlapPair> best;
+  double best2 = min_distance * min_distance;
+  for (std::size_t i = 0; i < pos.size(); ++i) {
+    const int cx = int(cell[i]) / (m * m), cy = (int(cell[i]) / m) % m, cz = int(cell[i]) % m;
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const int c = (((cx + dx + m) % m) * m + (cy + dy + m) % m) * m + (cz + dz + m) % m;
+          for (uint32_t q = start[c]; q < start[c + 1]; ++q) {
+            const uint32_t j = order[q];
+            if (j <= i) continue;
+            Vec3 d = pos[j] - pos[i];
+            for (int k = 0; k < 3; ++k) d[k] -= l * std::round(d[k] / l);
+            const double r2 = norm2(d);
+            if (r2 < best2) {
+              best2 = r2;
+              best = OverlapPair{i, j, std::sqrt(r2)};
+            }
+          }
+        }
+  }
+  return best;
+}
+
+}  // namespace grangas

@@ -1,0 +1,147 @@
+// run/cooling_report.cpp — the free-cooling schedule, the analysis of the series against Haff's
+// law, and cooling.json (see cooling.hpp, docs/cooling.md).
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "io/config_json.hpp"
+#include "run/cooling.hpp"
+#include "theory/enskog.hpp"
+#include "theory/hcs.hpp"
+
+namespace grangas {
+
+std::vector<double> cooling_schedule(double total, int64_t samples) {
+  std::vector<double> c{0.0};
+  const double first = std::min(0.1, total / 100.0);
+  const int64_t m = samples - 1;
+  for (int64_t k = 0; k < m; ++k)
+    c.push_back(m == 1 ? total : first * std::pow(total / first, double(k) / double(m - 1)));
+  c.back() = total;
+  return c;
+}
+
+CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts) {
+  CoolingAnalysis an;
+  if (pts.empty()) return an;
+  an.t0_temperature = pts.front().obs.temperature;
+  an.a2_start = pts.front().obs.a2;
+  double t_last = an.t0_temperature;
+  for (const CoolingPoint& p : pts) {
+    const double ratio = p.obs.temperature / p.haff_temperature;
+    if (an.haff_departure_time < 0 && std::abs(ratio - 1.0) > an.haff_tolerance) {
+      an.haff_departure_time = p.time;
+      an.haff_departure_collisions = p.collisions;
+    }
+    if (an.haff_departure_time < 0) t_last = p.obs.temperature;
+    if (an.shear_departure_time < 0 &&
+        p.obs.shear_temperature > an.shear_factor * p.haff_temperature) {
+      an.shear_departure_time = p.time;
+      an.shear_departure_collisions = p.collisions;
+    }
+  }
+  an.decades_followed = std::log10(an.t0_temperature / t_last);
+  // The scaling state: samples after `scaling_from` collisions per particle and before the
+  // homogeneous state broke down (the first departure, if any).
+  std::vector<double> a2, a3;
+  for (const CoolingPoint& p : pts) {
+    const bool broken = (an.haff_departure_time >= 0 && p.time >= an.haff_departure_time) ||
+                        (an.shear_departure_time >= 0 && p.time >= an.shear_departure_time);
+    if (p.collisions >= an.scaling_from && !broken) {
+      a2.push_back(p.obs.a2);
+      a3.push_back(p.obs.a3);
+    }
+  }
+  auto mean_err = [](const std::vector<double>& x, double& mean, double& err) {
+    mean = err = 0;
+    if (x.empty()) return;
+    for (double v : x) mean += v;
+    mean /= double(x.size());
+    if (x.size() < 2) return;
+    double s = 0;
+    for (double v : x) s += (v - mean) * (v - mean);
+    err = std::sqrt(s / double(x.size() - 1) / double(x.size()));
+  };
+  mean_err(a2, an.a2_mean, an.a2_error);
+  mean_err(a3, an.a3_mean, an.a3_error);
+  an.scaling_samples = int(a2.size());
+  return an;
+}
+
+std::string cooling_json(const Config& config, const std::vector<CoolingPoint>& pts,
+                         const CoolingAnalysis& an, const std::string& failure) {
+  using nlohmann::json;
+  const double e = config.system.restitution, nu = config.system.volume_fraction;
+  const double l = config.system.box_length;
+  const double a2 = theory::a2_hcs(3, e);
+  const theory::SonineTwoTerm two = theory::hcs_two_term_linear(e);
+  const theory::HaffLaw haff = theory::haff_law(e, nu, an.t0_temperature, a2);
+  const double kmin = 2.0 * M_PI / l;
+  json j;
+  j["protocol"] = "cooling";
+  j["config"] = config_json(config);
+  j["failure"] = failure.empty() ? json(nullptr) : json(failure);
+  j["theory"] = {
+      {"a2_hcs", a2},
+      {"a2_hcs_two_term", two.a2},
+      {"a3_hcs_two_term", two.a3},
+      {"haff_t0", haff.t0},
+      {"haff_gamma_per_collision", haff.gamma},
+      {"t0_temperature", an.t0_temperature},
+      {"shear_viscosity_at_t0", theory::shear_viscosity(e, nu, an.t0_temperature, a2)},
+      {"shear_critical_wavenumber", theory::shear_critical_wavenumber(e, nu, a2)},
+      {"shear_critical_box_length", theory::shear_critical_box_length(e, nu, a2)},
+      {"k_min", kmin},
+      {"box_length", l},
+      {"shear_stable", l < theory::shear_critical_box_length(e, nu, a2)},
+      {"shear_growth_rate_at_t0",
+       theory::shear_mode_growth_rate(e, nu, an.t0_temperature, a2, kmin)},
+      {"source",
+       "Haff (1983); a2: van Noije & Ernst, Granular Matter 1, 57 (1998); eta: Garzo & Dufty, "
+       "PRE 59, 5895 (1999); L_c: Garzo, PRE 72, 021106 (2005), Brey et al., PRE 54, 3664 "
+       "(1996)"}};
+  auto series = [&](auto get) {
+    json a = json::array();
+    for (const CoolingPoint& p : pts) a.push_back(get(p));
+    return a;
+  };
+  j["series"] = {
+      {"time", series([](const CoolingPoint& p) { return p.time; })},
+      {"collisions_per_particle", series([](const CoolingPoint& p) { return p.collisions; })},
+      {"temperature", series([](const CoolingPoint& p) { return p.obs.temperature; })},
+      {"haff_temperature", series([](const CoolingPoint& p) { return p.haff_temperature; })},
+      {"a2", series([](const CoolingPoint& p) { return p.obs.a2; })},
+      {"a3", series([](const CoolingPoint& p) { return p.obs.a3; })},
+      {"collision_frequency", series([](const CoolingPoint& p) { return p.collision_frequency; })},
+      {"mean_temperature", series([](const CoolingPoint& p) { return p.mean_temperature; })},
+      // Enskog at the interval's mean T: since omega ~ sqrt(T), this is (Jensen) slightly above
+      // the interval mean of omega, by < 1 % when T falls by 2x within the interval.
+      {"enskog_collision_frequency", series([&](const CoolingPoint& p) {
+         return theory::collision_frequency(nu, p.mean_temperature, a2);
+       })},
+      {"shear_temperature", series([](const CoolingPoint& p) { return p.obs.shear_temperature; })},
+      {"longitudinal_temperature",
+       series([](const CoolingPoint& p) { return p.obs.longitudinal_temperature; })},
+      {"density_mode", series([](const CoolingPoint& p) { return p.obs.density_mode; })},
+      {"density_contrast", series([](const CoolingPoint& p) { return p.obs.density_contrast; })},
+      {"guarded_collisions", series([](const CoolingPoint& p) { return p.guarded; })}};
+  auto maybe = [](double x) { return x < 0 ? json(nullptr) : json(x); };
+  j["analysis"] = {{"haff_tolerance", an.haff_tolerance},
+                   {"haff_departure_time", maybe(an.haff_departure_time)},
+                   {"haff_departure_collisions", maybe(an.haff_departure_collisions)},
+                   {"shear_factor", an.shear_factor},
+                   {"shear_departure_time", maybe(an.shear_departure_time)},
+                   {"shear_departure_collisions", maybe(an.shear_departure_collisions)},
+                   {"decades_followed", an.decades_followed},
+                   {"a2_start", an.a2_start},
+                   {"scaling_from_collisions", an.scaling_from},
+                   {"scaling_samples", an.scaling_samples},
+                   {"a2_scaling", an.a2_mean},
+                   {"a2_scaling_error", an.a2_error},
+                   {"a3_scaling", an.a3_mean},
+                   {"a3_scaling_error", an.a3_error},
+                   {"coarse_cells", pts.empty() ? 0 : pts.front().obs.coarse_cells}};
+  return j.dump(1) + "\n";
+}
+
+}  // namespace grangas

@@ -1,0 +1,165 @@
+// tests/run/test_cooling.cpp — free cooling (run/cooling.hpp) and starting from saved states:
+//   * every steady run writes final.h5, and a run started from it begins with exactly that
+//     state (engine read-back bit for bit; the cooling run's first sample has its T and a2);
+//   * a dilute HCS in a box below L_c follows Haff's law over more than a decade of T within
+//     the statistical error, and its scaled a2 agrees with the DSMC of the scaling state.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "dsmc/simulate.hpp"
+#include "engine/engine.hpp"
+#include "io/config.hpp"
+#include "io/initial_state_file.hpp"
+#include "measure/cooling_observables.hpp"
+#include "run/cooling.hpp"
+#include "run/plan.hpp"
+#include "run/run.hpp"
+#include "run/start_state.hpp"
+#include "theory/hcs.hpp"
+
+namespace grangas {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("grangas_test_cooling_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+nlohmann::json run_cooling_json(const std::vector<std::string>& sets, const fs::path& dir) {
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.quiet = true;
+  EXPECT_EQ(run_simulation(parse_config("", sets), o), 0);
+  EXPECT_TRUE(fs::exists(dir / "final.h5"));
+  std::ifstream in(dir / "cooling.json");
+  return nlohmann::json::parse(in);
+}
+
+TEST(Cooling, ScheduleIsGeometricInCollisions) {
+  const std::vector<double> c = cooling_schedule(100.0, 5);
+  ASSERT_EQ(c.size(), 5u);
+  EXPECT_EQ(c[0], 0.0);
+  EXPECT_DOUBLE_EQ(c[1], 0.1);
+  EXPECT_NEAR(c[2] / c[1], c[3] / c[2], 1e-12);
+  EXPECT_EQ(c[4], 100.0);
+}
+
+TEST(Cooling, StartsFromADrivenRunsFinalState) {
+  const fs::path driven = fresh_dir("driven");
+  RunOptions o;
+  o.out_dir = driven.string();
+  o.quiet = true;
+  ASSERT_EQ(run_simulation(parse_config("", {"system.n_particles=500", "system.restitution=0.8",
+                                             "run.data_sets=2", "run.data_set_interval=5",
+                                             "run.equilibration=10", "measure.correlations=false"}),
+                           o),
+            0);
+  const std::string final_h5 = (driven / "final.h5").string();
+  ASSERT_TRUE(fs::exists(final_h5));
+  const InitialState file = read_initial_state(final_h5);
+
+  // The engine starts from the file's frame bit for bit.
+  const Config c = parse_config(
+      "", {"system.initial=\"" + final_h5 + "\"", "system.restitution=0.6", "forcing.kind=none",
+           "run.protocol=cooling", "run.cooling_collisions=2", "run.cooling_samples=4"});
+  const RunPlan plan = make_plan(c);
+  const StartState st = start_state(c, plan, c.run.seed);
+  Engine eng(engine_params(plan, c), st.pos, st.vel);
+  const Snapshot s = eng.snapshot();
+  for (size_t k = 0; k < s.id.size(); ++k) {
+    for (int a = 0; a < 3; ++a) {
+      ASSERT_EQ(s.pos[k][a], file.pos[s.id[k]][a]);
+      ASSERT_EQ(s.vel[k][a], file.vel[s.id[k]][a]);
+    }
+  }
+  // The cooling run's first sample is that state: the driven run's T and a2, exactly.
+  Snapshot fs_snap;
+  fs_snap.box_length = file.box_length;
+  fs_snap.pos = file.pos;
+  fs_snap.vel = file.vel;
+  const measure::CoolingObservables want = measure::cooling_observables(fs_snap);
+  const fs::path cool = fresh_dir("from_driven");
+  RunOptions oc;
+  oc.out_dir = cool.string();
+  oc.quiet = true;
+  ASSERT_EQ(run_simulation(c, oc), 0);
+  std::ifstream in(cool / "cooling.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["series"]["temperature"][0].get<double>(), want.temperature);
+  EXPECT_EQ(j["series"]["a2"][0].get<double>(), want.a2);
+  // The driven run was steady at T = 1 (forcing.temperature): one set fluctuates by
+  // sqrt(2/(3N)) = 3.7 % at N = 500, so 5 sigma = 18 %.
+  EXPECT_NEAR(want.temperature, 1.0, 0.18);
+  EXPECT_LT(j["series"]["temperature"].back().get<double>(), want.temperature);
+}
+
+// A dilute HCS (nu = 0.02, e = 0.5) in a box of L = 37 < L_c = 80: Haff's law and the scaled a2.
+TEST(Cooling, DiluteHcsFollowsHaffAndReachesTheDsmcA2) {
+  const double e = 0.5, nu = 0.02;
+  const int seeds = 4;
+  std::vector<nlohmann::json> runs;
+  for (int s = 1; s <= seeds; ++s) {
+    runs.push_back(run_cooling_json(
+        {"system.n_particles=2000", "system.volume_fraction=0.02", "system.restitution=0.5",
+         "forcing.kind=none", "run.protocol=cooling", "run.equilibration=10",
+         "run.cooling_collisions=25", "run.cooling_samples=50", "run.seed=" + std::to_string(s)},
+        fresh_dir("hcs_" + std::to_string(s))));
+  }
+  const nlohmann::json& j0 = runs[0];
+  ASSERT_TRUE(j0["theory"]["shear_stable"].get<bool>());
+  const size_t m = j0["series"]["time"].size();
+  // ln(T / T_Haff) at every sample: its spread over the seeds is the statistical error.
+  // Expected size: the energy lost per collision is (1 - e^2) g_n^2 / 4 with g_n^2 exponential
+  // (relative std 1), so after c collisions per particle std(ln T) ~ gamma sqrt(2 c / N)
+  // = 0.25 sqrt(2 * 25 / 2000) = 4 % — plus the start-up transient of a2 (t0 uses the HCS a2
+  // from the start). Each seed's mean over seeds is compared within 4 standard errors plus
+  // the Enskog theory's own accuracy for zeta at nu = 0.02 (1 %, which over t = 3 t0 moves
+  // ln T by 1.5 %).
+  double decades = 0;
+  for (size_t k = 1; k < m; ++k) {
+    double mean = 0, sq = 0;
+    for (const auto& j : runs) {
+      const double r = std::log(j["series"]["temperature"][k].get<double>() /
+                                j["series"]["haff_temperature"][k].get<double>());
+      mean += r / seeds;
+      sq += r * r;
+    }
+    const double sd = std::sqrt(std::max(0.0, (sq - seeds * mean * mean) / (seeds - 1)));
+    const double c = j0["series"]["collisions_per_particle"][k].get<double>();
+    const double sd_model = 0.25 * std::sqrt(2.0 * std::max(c, 1.0) / 2000.0);
+    EXPECT_LT(std::abs(mean), 4.0 * std::max(sd, sd_model) / std::sqrt(double(seeds)) + 0.015)
+        << "sample " << k << " c = " << c;
+    decades = std::log10(j0["series"]["temperature"][0].get<double>() /
+                         j0["series"]["temperature"][k].get<double>());
+  }
+  EXPECT_GT(decades, 2.0);  // 25 collisions per particle at gamma = 0.25: ~2.7 decades
+  // The scaled a2 after 5 collisions per particle, pooled over the seeds, against the DSMC of
+  // the scaling state (same e; DSMC is independent of nu but for the time unit).
+  double a2 = 0, var = 0;
+  for (const auto& j : runs) {
+    a2 += j["analysis"]["a2_scaling"].get<double>() / seeds;
+    var += std::pow(j["analysis"]["a2_scaling_error"].get<double>(), 2) / (seeds * seeds);
+  }
+  const Config dc = parse_config(
+      "", {"system.n_particles=100000", "system.volume_fraction=0.02", "system.restitution=0.5",
+           "forcing.kind=none", "run.protocol=cooling", "run.equilibration=20", "run.data_sets=20",
+           "run.data_set_interval=5", "measure.correlations=false"});
+  const dsmc::DsmcResult d = dsmc::simulate_dsmc(dc, {});
+  const double a2_dsmc = d.summary["sonine"]["a2"]["mean"].get<double>();
+  const double se_dsmc = d.summary["dsmc"]["sonine_standard_error"]["a2"].get<double>();
+  // Both against each other within 4 combined standard errors; the DSMC alone near the
+  // first-Sonine theory (0.0525; the two-term value differs by < 10 %).
+  EXPECT_NEAR(a2, a2_dsmc, 4.0 * std::sqrt(var + se_dsmc * se_dsmc));
+  EXPECT_NEAR(a2_dsmc, theory::a2_hcs(3, e), 0.1 * theory::a2_hcs(3, e) + 4 * se_dsmc);
+  (void)nu;
+}
+
+}  // namespace
+}  // namespace grangas
