@@ -210,9 +210,9 @@ TEST(ConfigParse, LoadConfigFileReadsAFile) {
 // Trips when someone adds a field to a config struct: declare its key in io/config_schema.hpp
 // (the reader, to_toml and config_json follow) and in docs/config.md, then update the sizes.
 TEST(ConfigSchema, EveryFieldIsKnownToTheParser) {
-  EXPECT_EQ(sizeof(SystemConfig), 32u);
+  EXPECT_EQ(sizeof(SystemConfig), 32u + sizeof(std::string));  // + initial
   EXPECT_EQ(sizeof(ForcingConfig), 80u);
-  EXPECT_EQ(sizeof(RunConfig), 48u);
+  EXPECT_EQ(sizeof(RunConfig), 64u + sizeof(std::string));  // + protocol, cooling_*
   EXPECT_EQ(sizeof(EngineConfig), 16u);
   EXPECT_EQ(sizeof(MeasureConfig), 120u);
   EXPECT_EQ(sizeof(OutputConfig), 24u + sizeof(std::string));
