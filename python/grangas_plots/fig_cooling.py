@@ -76,6 +76,7 @@ def fig101_haff(rec, cool, dsmc):
                      f"{j['analysis']['haff_tolerance']}) at c = {dep:.3g}")
     a.axhline(1.0, color="k", linewidth=0.8)
     a.set_xscale("symlog", linthresh=0.1)
+    a.set_xlim(left=0)
     a.set_xlabel("collisions per particle")
     a.set_ylabel("T / T_Haff")
     a.legend(fontsize=7)
@@ -142,6 +143,7 @@ def fig103_modes(rec, cool, dsmc):
     a.set_ylabel("mode temperature / T_Haff (k = 2 pi / L)")
     a.legend(fontsize=7)
     b.set_xscale("symlog", linthresh=0.1)
+    b.set_xlim(left=0)
     b.set_xlabel("collisions per particle")
     b.set_ylabel("densest coarse cell / mean")
 
