@@ -7,14 +7,16 @@
 //   elastic/nu=21.4%  N = 477,500, e = 1, no forcing
 // with w_E = 4 n chi sqrt(pi T), chi = (1 - nu/2) / (1 - nu)^3. Each case equilibrates for
 // 2 mean collision times, then every iteration runs one "data set" of 10 mean collision
-// times. Counters: collisions/s, kicks/s, cell crossings/s (per second of wall time; the
-// benchmark runs on one core), wall seconds per data set, the same per second of this
-// process's CPU time (collisions/cpu_s, cpu_s/dataset: what to quote on a shared machine), the engine's bytes() per particle
-// and the peak resident memory per particle during the run (VmHWM, reset after construction
-// through /proc/self/clear_refs, minus the resident size before the engine existed).
+// times. Each case names its threads (1, or all cores: engine.threads = 0). Counters:
+// collisions/s, kicks/s, cell crossings/s (per second of wall time), threads, wall seconds per data
+// set, the same per second of this process's CPU time (collisions/cpu_s, cpu_s/dataset: what to
+// quote on a shared machine), the engine's bytes() per particle and the peak resident memory per
+// particle during the run (VmHWM, reset after construction through /proc/self/clear_refs, minus the
+// resident size before the engine existed).
 //
-//   build-dir/bench/bench_engine                      all three cases, 2 iterations each
+//   build-dir/bench/bench_engine                      the four cases, 2 iterations each
 //   build-dir/bench/bench_engine --benchmark_filter=heated/nu=21
+//   build-dir/bench/bench_engine --scaling            N = 1e4 .. 1e7 (docs/performance.md)
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -24,6 +26,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/engine.hpp"
 #include "engine/initial_state.hpp"
@@ -35,6 +38,8 @@ struct Case {
   uint32_t n;
   double nu, e;
   bool heated;
+  unsigned threads;      // 0 = all cores
+  double data_set = 10;  // mean collision times per iteration
 };
 
 // A field of /proc/self/status, in bytes (0 if unavailable).
@@ -57,19 +62,27 @@ bool reset_peak() {  // Linux >= 4.0: "5" resets VmHWM to the current resident s
   return bool(f);
 }
 
+std::string fmt_name(bool heated, uint32_t n, unsigned threads) {
+  return std::string("scaling/") + (heated ? "heated" : "elastic") +
+         "/nu=21.4%/N=" + std::to_string(n) +
+         "/threads=" + (threads ? std::to_string(threads) : std::string("all"));
+}
+
 void run_case(benchmark::State& state, Case c) {
   const double box = std::cbrt(c.n * M_PI / 6.0 / c.nu);
   const double density = c.n / (box * box * box);
   const double chi = (1.0 - c.nu / 2.0) / std::pow(1.0 - c.nu, 3);
   const double omega = 4.0 * density * chi * std::sqrt(M_PI);  // Enskog, T = 1
-  const double tau = 1.0 / omega;                               // mean collision time
+  const double tau = 1.0 / omega;                              // mean collision time
   EngineParams p;
   p.box_length = box;
   p.restitution = c.e;
   p.guard_speed = 1e-8;
   p.collapse_window = 1e-6 * 1048576.0 * tau / (5.0 * c.n);  // as the run driver sets it
-  if (c.heated) p.forcing = WhiteNoiseParams{(1.0 - c.e * c.e) * omega / 6.0, 0.1 * tau, c.n & ~1u, 12345};
+  if (c.heated)
+    p.forcing = WhiteNoiseParams{(1.0 - c.e * c.e) * omega / 6.0, 0.1 * tau, c.n & ~1u, 12345};
   p.reorder_interval = 2.0 * tau;  // as the run driver sets it (src/run/plan.cpp)
+  p.threads = c.threads;
 
   const double rss0 = status_bytes("VmRSS");
   std::unique_ptr<Engine> eng;
@@ -87,7 +100,7 @@ void run_case(benchmark::State& state, Case c) {
   const double cpu0 = cpu_seconds();
   for (auto _ : state) {
     const auto t0 = clock::now();
-    eng->advance_to(eng->time() + 10.0 * tau);
+    eng->advance_to(eng->time() + c.data_set * tau);
     const double dt = std::chrono::duration<double>(clock::now() - t0).count();
     state.SetIterationTime(dt);
     wall += dt;
@@ -107,28 +120,49 @@ void run_case(benchmark::State& state, Case c) {
   state.counters["cpu_s/dataset"] = cpu / data_sets;
   state.counters["engine_B/particle"] = bytes;
   state.counters["peak_B/particle"] = peak;
+  state.counters["threads"] = eng->threads();
   const double temperature = 2.0 * eng->kinetic_energy() / (3.0 * c.n);
-  std::printf("[bench_engine] %s nu=%.2f%% N=%u e=%.2f: %.0f collisions/s, %.0f kicks/s, %.0f crossings/s, "
-              "%.2f s per data set (10 collision times); per CPU second %.0f collisions/s, %.2f s per data set; "
-              "T=%.4f, engine %.0f B/particle, peak %.0f B/particle\n",
-              c.heated ? "heated" : "elastic", 100 * c.nu, c.n, c.e, coll / wall, kicks / wall, cross / wall,
-              wall / data_sets, coll / cpu, cpu / data_sets, temperature, bytes, peak);
+  std::printf(
+      "[bench_engine] %s nu=%.2f%% N=%u e=%.2f threads=%u kernel=%s: %.0f collisions/s (wall), "
+      "%.0f per CPU second, %.0f kicks/s, %.0f crossings/s, %.2f s per data set (%g collision "
+      "times), "
+      "%.2f CPU s; T=%.4f, engine %.0f B/particle, peak %.0f B/particle\n",
+      c.heated ? "heated" : "elastic", 100 * c.nu, c.n, c.e, eng->threads(), eng->kernel_name(),
+      coll / wall, coll / cpu, kicks / wall, cross / wall, wall / data_sets, c.data_set,
+      cpu / data_sets, temperature, bytes, peak);
   std::fflush(stdout);
 }
 
-void register_all() {
+// The default cases, or with --scaling the table of docs/performance.md: N = 1e4 .. 1e7 at
+// nu = 21.4 %, elastic and heated, one thread and all cores (data sets shortened at large
+// N: the rate, not the statistics, is measured).
+void register_all(bool scaling) {
   struct Named {
-    const char* name;
+    std::string name;
     Case c;
   };
-  static const Named cases[] = {
-      {"engine/heated/nu=4.29%/N=95495", {95495, 0.0429, 0.5, true}},
-      {"engine/heated/nu=21.4%/N=477500", {477500, 0.214, 0.5, true}},
-      {"engine/elastic/nu=21.4%/N=477500", {477500, 0.214, 1.0, false}},
-  };
+  std::vector<Named> cases;
+  if (!scaling) {
+    cases = {
+        {"engine/heated/nu=4.29%/N=95495/threads=1", {95495, 0.0429, 0.5, true, 1}},
+        {"engine/heated/nu=21.4%/N=477500/threads=1", {477500, 0.214, 0.5, true, 1}},
+        {"engine/heated/nu=21.4%/N=477500/threads=all", {477500, 0.214, 0.5, true, 0}},
+        {"engine/elastic/nu=21.4%/N=477500/threads=1", {477500, 0.214, 1.0, false, 1}},
+    };
+  } else {
+    for (uint32_t n : {10000u, 100000u, 477500u, 2000000u, 10000000u})
+      for (bool heated : {false, true})
+        for (unsigned threads : {1u, 0u}) {
+          if (!heated && threads == 0) continue;  // elastic: no batch work to share
+          const double len = n >= 2000000u ? 2.0 : 10.0;
+          cases.push_back(
+              {fmt_name(heated, n, threads), {n, 0.214, heated ? 0.5 : 1.0, heated, threads, len}});
+        }
+  }
   for (const auto& k : cases)
-    benchmark::RegisterBenchmark(k.name, [c = k.c](benchmark::State& st) { run_case(st, c); })
-        ->Iterations(2)
+    benchmark::RegisterBenchmark(k.name.c_str(),
+                                 [c = k.c](benchmark::State& st) { run_case(st, c); })
+        ->Iterations(scaling ? 1 : 2)
         ->UseManualTime()
         ->Unit(benchmark::kSecond);
 }
@@ -137,7 +171,15 @@ void register_all() {
 }  // namespace grangas
 
 int main(int argc, char** argv) {
-  grangas::register_all();
+  bool scaling = false;
+  for (int k = 1; k < argc; ++k)
+    if (std::string(argv[k]) == "--scaling") {
+      scaling = true;
+      for (int j = k; j + 1 < argc; ++j) argv[j] = argv[j + 1];
+      --argc;
+      break;
+    }
+  grangas::register_all(scaling);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

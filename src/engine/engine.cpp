@@ -56,6 +56,8 @@ void Engine::setup() {
   init_offsets();
   tree_.resize(n_ + 1);  // leaf n_ is the system event (kicks)
   if (p_.forcing) forcing_.emplace(*p_.forcing, n_);
+  pool_ = std::make_unique<WorkerPool>(p_.threads);
+  select_kernels();
 }
 
 void Engine::set_noise_strength(double f) {
@@ -278,10 +280,12 @@ double Engine::min_pair_distance_all_pairs() const {
 }
 
 size_t Engine::bytes() const {
+  size_t chunk_bytes = 0;
+  for (const auto& c : chunk_order_) chunk_bytes += c.capacity() * 4;
   return part_.capacity() * sizeof(Particle) + id_.capacity() * 4 + ev_.capacity() * sizeof(Event) +
          index_of_id_.capacity() * 4 + grid_.bytes() + tree_.bytes() +
          (kick_slots_.capacity() + kick_ids_.capacity() + cell_start_.capacity()) * 4 +
-         kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0);
+         kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0) + chunk_bytes;
 }
 
 }  // namespace grangas

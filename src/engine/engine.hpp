@@ -15,6 +15,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,6 +23,7 @@
 
 #include "core/snapshot.hpp"
 #include "core/vec3.hpp"
+#include "core/worker_pool.hpp"
 #include "engine/cell_grid.hpp"
 #include "engine/event_tree.hpp"
 #include "engine/huge_alloc.hpp"
@@ -48,6 +50,12 @@ struct EngineParams {
   // also called after every kick event, whose cost grows with N_k).
   uint32_t interrupt_every = 1u << 14;
   std::optional<WhiteNoiseParams> forcing;
+  // Threads of the batch work (re-prediction after global kicks; 0 = all cores). Results
+  // are bit for bit the same for any value.
+  unsigned threads = 0;
+  // The pair kernel of the batch re-prediction: Auto = vector (AVX2 if the CPU has it, else
+  // the x86-64 baseline), or forced. Results are bit for bit the same for every choice.
+  enum class Simd { Auto, Baseline, Scalar } simd = Simd::Auto;
 };
 
 // Cumulative counters since construction (the run driver takes differences).
@@ -98,6 +106,8 @@ class Engine {
   // Smallest pair distance over all pairs, O(N^2): the overlap check of the tests.
   double min_pair_distance_all_pairs() const;
   size_t bytes() const;
+  unsigned threads() const { return pool_->size(); }
+  const char* kernel_name() const;  // "avx2", "sse2" or "scalar": the pair kernel of rebuild()
   // Tests: record every collision into *log (nullptr = off).
   void set_collision_log(std::vector<CollisionRecord>* log) { log_ = log; }
 
@@ -117,6 +127,13 @@ class Engine {
   // batches (rebuild.cpp)
   void sync_all(double t);
   void rebuild();
+  void flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order);
+  template <bool kVector>
+  void offer_layer(uint32_t cz);
+  void offer_layer_avx2(uint32_t cz);
+  void offer_layer_sse2(uint32_t cz);
+  void offer_layer_scalar(uint32_t cz);
+  void select_kernels();
   void reorder();
   void global_kick(double t, uint64_t step);
   void few_kicks(double t, uint64_t step);
@@ -142,6 +159,9 @@ class Engine {
   std::vector<uint32_t> kick_slots_, kick_ids_;
   std::vector<Vec3> kick_xi_;         // global_kick(): xi of each pair
   std::vector<uint32_t> cell_start_;  // rebuild(): first index into its order of each cell
+  std::vector<std::vector<uint32_t>> chunk_order_;   // rebuild(): flattened order of chunks > 0
+  std::unique_ptr<WorkerPool> pool_;                 // threads of the batch work
+  void (Engine::*offer_layer_)(uint32_t) = nullptr;  // the kernel of rebuild() (select_kernels)
   EngineStats stats_;
   double t_now_ = 0, ke_ = 0;  // ke_: running total kinetic energy
   double horizon_ = EventTree::kNever;

@@ -84,11 +84,14 @@ class EventTree {
   // Set leaf times without propagating; call build() afterwards.
   void set_leaf(uint32_t leaf, double t) { leaf_time_[leaf] = t; }
   void build() {
-    if (levels_ == 1) {
-      single_ = Node{leaf_time_[0], 0, 0};
-      return;
-    }
-    for (uint32_t k = 0; k < count_[1]; ++k) {
+    build_groups(0, groups());
+    build_upper();
+  }
+  // build() in two steps, so that disjoint ranges of the first can run on threads at once:
+  // level 1 for groups [g0, g1) of four leaves, then the levels above.
+  uint32_t groups() const { return levels_ > 1 ? count_[1] : 0; }
+  void build_groups(uint32_t g0, uint32_t g1) {
+    for (uint32_t k = g0; k < g1; ++k) {
       const double* c = &leaf_time_[size_t(k) << 2];
       uint32_t w = 0;
       double best = c[0];
@@ -96,6 +99,12 @@ class EventTree {
       if (c[2] < best) best = c[2], w = 2;
       if (c[3] < best) best = c[3], w = 3;
       nodes_[offset_[1] + k] = Node{best, (k << 2) + w, 0};
+    }
+  }
+  void build_upper() {
+    if (levels_ == 1) {
+      single_ = Node{leaf_time_[0], 0, 0};
+      return;
     }
     for (uint32_t lev = 2; lev < levels_; ++lev)
       for (uint32_t k = 0; k < count_[lev]; ++k) {

@@ -1,11 +1,25 @@
-// engine/rebuild.cpp — whole-system batches: synchronise, reorder in space, re-predict all,
-// and the kicks of the white-noise forcing (Sec. II).
+// engine/rebuild.cpp — whole-system batches: synchronise, reorder in space, and re-predict
+// every particle (after a global kick or at the start of advance_to), split over threads.
 #include <algorithm>
 
 #include "engine/engine.hpp"
 #include "engine/pair_time.hpp"
 
 namespace grangas {
+
+namespace {
+
+using v4d = double __attribute__((vector_size(32)));
+using v4l = long long __attribute__((vector_size(32)));
+
+// The least (time, partner index) wins. Both the time and the index are functions of the
+// state alone, so the result does not depend on the order in which the pairs are offered:
+// any split of the cells over threads gives the same candidates, bit for bit.
+[[gnu::always_inline]] inline bool earlier(double tc, uint32_t j, double best, uint32_t partner) {
+  return tc < best || (tc == best && j < partner);
+}
+
+}  // namespace
 
 void Engine::sync_all(double t) {
   for (Particle& a : part_) advance(a, t);
@@ -18,8 +32,7 @@ void Engine::sync_all(double t) {
 // what bounds the speed at large N (memory latency). The order depends on the state alone.
 void Engine::reorder() {
   std::vector<uint64_t> key(n_);
-  for (uint32_t k = 0; k < n_; ++k)
-    key[k] = uint64_t(grid_.linear(part_[k].cell)) << 32 | id_[k];
+  for (uint32_t k = 0; k < n_; ++k) key[k] = uint64_t(grid_.linear(part_[k].cell)) << 32 | id_[k];
   std::sort(key.begin(), key.end());
   // In-place permutation by cycles: position k receives the particle with the k-th key.
   std::vector<uint32_t>& src = kick_slots_;  // reused as scratch
@@ -52,29 +65,20 @@ void Engine::reorder() {
   rebuilds_since_reorder_ = 0;
 }
 
-// Re-predict every particle from the synchronised state: each pair of neighbouring cells
-// is visited once and the pair's time offered to both particles. The cell lists are first
-// flattened into cell order (order_, cell_start_), so that the three cells of a row of the
-// forward half-stencil are one contiguous range: a cell's 13 forward neighbours are 5
-// ranges (4 near the x faces of the box, where rows wrap), not 13 list walks.
-void Engine::rebuild() {
-  horizon_ = stop_;
-  if (forcing_ && forcing_->global()) horizon_ = std::min(horizon_, next_kick_);
-  const double t = t_now_, h = horizon_;
-  const uint32_t m = grid_.per_side(), cells = m * m * m;
-  Particle* __restrict part = part_.data();
+// Appends the cell lists of z-layers [z0, z1) in cell order to `order` (emptied first) and
+// sets cell_start_ of those cells relative to it; resets the events of those particles and
+// predicts their crossings.
+void Engine::flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order) {
+  const uint32_t m = grid_.per_side(), per_layer = m * m;
+  const Particle* __restrict part = part_.data();
   Event* __restrict ev = ev_.data();
   const uint32_t* heads = grid_.heads();
-  std::vector<uint32_t>& order_v = kick_slots_;  // scratch (the kicks are done with it)
-  order_v.resize(n_);
-  cell_start_.resize(size_t(cells) + 1);
-  uint32_t* __restrict order = order_v.data();
   uint32_t* __restrict start = cell_start_.data();
-  uint32_t k = 0;
-  for (uint32_t lc = 0; lc < cells; ++lc) {
-    start[lc] = k;
+  order.clear();  // keeps its capacity: no allocation after the first rebuild
+  for (uint32_t lc = z0 * per_layer; lc < z1 * per_layer; ++lc) {
+    start[lc] = uint32_t(order.size());
     for (uint32_t i = heads[lc]; i != CellGrid::kNone; i = part[i].next) {
-      order[k++] = i;
+      order.push_back(i);
       Event& e = ev[i];
       e.stamp = 0;
       e.partner_stamp = 0;
@@ -82,26 +86,72 @@ void Engine::rebuild() {
       predict_crossing(i);
     }
   }
-  start[cells] = k;
+}
 
-  // i against order[b0, b1), all shifted by `shift`.
-  auto offer_range = [&](uint32_t i, uint32_t b0, uint32_t b1, const Vec3& shift)
-                         __attribute__((always_inline)) {
-    const Particle& a = part[i];
-    double best = ev[i].t_coll;
-    uint32_t partner = ev[i].partner;
-    for (uint32_t b = b0; b < b1; ++b) {
-      const uint32_t j = order[b];
-      const double tc = detail::pair_time(a, part[j], shift, t, h);
-      if (tc < best) {
+// Offers every pair of z-layer cz's forward half-stencil: a cell against itself, then
+// (+1, 0, 0), then the rows (dy, dz) = (1, 0), (-1, 1), (0, 1), (1, 1), each with
+// dx = -1, 0, 1. The three cells of a row are one contiguous range of the flattened order
+// (split only at the x faces of the box, where rows wrap). Touches the events of layers cz
+// and cz + 1 only.
+template <bool kVector>
+[[gnu::always_inline]] inline void Engine::offer_layer(uint32_t cz) {
+  const double t = t_now_, h = horizon_;
+  const uint32_t m = grid_.per_side();
+  const Particle* __restrict part = part_.data();
+  Event* __restrict ev = ev_.data();
+  const uint32_t* __restrict order = kick_slots_.data();
+  const uint32_t* __restrict start = cell_start_.data();
+
+  // i against order[b0, b1), all shifted by `shift`; pair_time gives kNever or a time
+  // before the horizon, so most pairs cost one well-predicted branch.
+  auto offer = [&](uint32_t i, uint32_t j, const Vec3& shift, double& best, uint32_t& partner)
+      __attribute__((always_inline)) {
+    const double tc = detail::pair_time(part[i], part[j], shift, t, h);
+    if (__builtin_expect(tc < EventTree::kNever, 0)) {
+      if (earlier(tc, j, best, partner)) {
         best = tc;
         partner = j;
       }
-      if (tc < ev[j].t_coll) {
-        ev[j].t_coll = tc;
-        ev[j].partner = i;
+      Event& f = ev[j];
+      if (earlier(tc, i, f.t_coll, f.partner)) {
+        f.t_coll = tc;
+        f.partner = i;
       }
     }
+  };
+  // Four pairs at a time, the vector part computes only pair_time's pruning test (same IEEE
+  // operations in the same order, no FMA: the same verdict as the scalar test); the few
+  // pairs that pass go through pair_time itself, so the candidates are the scalar loop's bit
+  // for bit whatever the instruction set (SSE2, or AVX2 where the CPU has it: target_clones).
+  auto offer_range = [&](uint32_t i, uint32_t b0, uint32_t b1, const Vec3& shift)
+      __attribute__((always_inline)) {
+    const Particle& a = part[i];
+    double best = ev[i].t_coll;
+    uint32_t partner = ev[i].partner;
+    uint32_t b = b0;
+    if (kVector && b1 - b0 >= 4) {
+      const double ta = t - a.t, ht = h - t;
+      const double ax = a.r.x + ta * a.v.x, ay = a.r.y + ta * a.v.y, az = a.r.z + ta * a.v.z;
+      for (; b + 4 <= b1; b += 4) {
+        const Particle* q[4] = {&part[order[b]], &part[order[b + 1]], &part[order[b + 2]],
+                                &part[order[b + 3]]};
+        const v4d dt = t - v4d{q[0]->t, q[1]->t, q[2]->t, q[3]->t};
+        const v4d vx = {q[0]->v.x, q[1]->v.x, q[2]->v.x, q[3]->v.x};
+        const v4d vy = {q[0]->v.y, q[1]->v.y, q[2]->v.y, q[3]->v.y};
+        const v4d vz = {q[0]->v.z, q[1]->v.z, q[2]->v.z, q[3]->v.z};
+        const v4d dx = ((v4d{q[0]->r.x, q[1]->r.x, q[2]->r.x, q[3]->r.x} + shift.x) + dt * vx) - ax;
+        const v4d dy = ((v4d{q[0]->r.y, q[1]->r.y, q[2]->r.y, q[3]->r.y} + shift.y) + dt * vy) - ay;
+        const v4d dz = ((v4d{q[0]->r.z, q[1]->r.z, q[2]->r.z, q[3]->r.z} + shift.z) + dt * vz) - az;
+        const v4d ux = vx - a.v.x, uy = vy - a.v.y, uz = vz - a.v.z;
+        const v4d bb = (dx * ux + dy * uy) + dz * uz;
+        const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
+        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht);
+        if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0))
+          for (int l = 0; l < 4; ++l)
+            if (pass[l]) offer(i, order[b + l], shift, best, partner);
+      }
+    }
+    for (; b < b1; ++b) offer(i, order[b], shift, best, partner);
     ev[i].t_coll = best;
     ev[i].partner = partner;
   };
@@ -118,103 +168,117 @@ void Engine::rebuild() {
     }
     return uint32_t(x);
   };
-  // The forward half of the stencil: (+1, 0, 0), then the rows (dy, dz) = (1, 0), (-1, 1),
-  // (0, 1), (1, 1), each with dx = -1, 0, 1.
   static constexpr int kRows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const Vec3 zero{0, 0, 0};
-  uint32_t lin = 0;
-  for (uint32_t cz = 0; cz < m; ++cz)
-    for (uint32_t cy = 0; cy < m; ++cy)
-      for (uint32_t cx = 0; cx < m; ++cx, ++lin) {
-        const uint32_t s0 = start[lin], s1 = start[lin + 1];
-        if (s0 == s1) continue;
-        for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], a + 1, s1, zero);
-        {
-          Vec3 shift = zero;
-          const uint32_t nx = wrap(cx, 1, shift.x);
-          const uint32_t c = lin - cx + nx;
-          for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], start[c], start[c + 1], shift);
-        }
-        const bool x_inner = cx - 1u < m - 2u;
-        for (const auto& row : kRows) {
-          Vec3 shift = zero;
-          const uint32_t ny = wrap(cy, row[0], shift.y), nz = wrap(cz, row[1], shift.z);
-          const uint32_t base = m * (ny + m * nz);
-          if (x_inner) {
-            const uint32_t b0 = start[base + cx - 1], b1 = start[base + cx + 2];
-            if (b0 == b1) continue;
+  uint32_t lin = cz * m * m;
+  for (uint32_t cy = 0; cy < m; ++cy)
+    for (uint32_t cx = 0; cx < m; ++cx, ++lin) {
+      const uint32_t s0 = start[lin], s1 = start[lin + 1];
+      if (s0 == s1) continue;
+      for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], a + 1, s1, zero);
+      {
+        Vec3 shift = zero;
+        const uint32_t nx = wrap(cx, 1, shift.x);
+        const uint32_t c = lin - cx + nx;
+        for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], start[c], start[c + 1], shift);
+      }
+      const bool x_inner = cx - 1u < m - 2u;
+      for (const auto& row : kRows) {
+        Vec3 shift = zero;
+        const uint32_t ny = wrap(cy, row[0], shift.y), nz = wrap(cz, row[1], shift.z);
+        const uint32_t base = m * (ny + m * nz);
+        if (x_inner) {
+          const uint32_t b0 = start[base + cx - 1], b1 = start[base + cx + 2];
+          if (b0 == b1) continue;
+          for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], b0, b1, shift);
+        } else {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const uint32_t nx = wrap(cx, dx, shift.x);
+            const uint32_t b0 = start[base + nx], b1 = start[base + nx + 1];
             for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], b0, b1, shift);
-          } else {
-            for (int dx = -1; dx <= 1; ++dx) {
-              const uint32_t nx = wrap(cx, dx, shift.x);
-              const uint32_t b0 = start[base + nx], b1 = start[base + nx + 1];
-              for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], b0, b1, shift);
-            }
           }
         }
       }
-  for (uint32_t i = 0; i < n_; ++i) {
-    const Event& e = ev_[i];
-    tree_.set_leaf(i, e.t_coll < e.t_cross ? e.t_coll : e.t_cross);
-  }
+    }
+}
+
+// The three instances of offer_layer, chosen once per engine (select_kernels()): the vector
+// one compiled for AVX2 and for the x86-64 baseline (SSE2), and the plain scalar loop.
+__attribute__((target("avx2"))) void Engine::offer_layer_avx2(uint32_t cz) {
+  offer_layer<true>(cz);
+}
+void Engine::offer_layer_sse2(uint32_t cz) {
+  offer_layer<true>(cz);
+}
+void Engine::offer_layer_scalar(uint32_t cz) {
+  offer_layer<false>(cz);
+}
+
+void Engine::select_kernels() {
+  offer_layer_ = p_.simd == EngineParams::Simd::Scalar ? &Engine::offer_layer_scalar
+                 : p_.simd == EngineParams::Simd::Baseline || !__builtin_cpu_supports("avx2")
+                     ? &Engine::offer_layer_sse2
+                     : &Engine::offer_layer_avx2;
+}
+
+const char* Engine::kernel_name() const {
+  return offer_layer_ == &Engine::offer_layer_scalar ? "scalar"
+         : offer_layer_ == &Engine::offer_layer_sse2 ? "sse2"
+                                                     : "avx2";
+}
+
+// Re-predict every particle from the synchronised state; each pair of neighbouring cells is
+// visited once and its time offered to both particles. The z-layers are split into one
+// contiguous chunk of >= 2 layers per thread. Layer z writes the events of layers z and
+// z + 1, so the chunks first offer all but their last layer (disjoint events), then, after
+// the pool's join, their last layer (touching their own last and the next chunk's first).
+// With earlier() the candidates do not depend on this split.
+void Engine::rebuild() {
+  horizon_ = stop_;
+  if (forcing_ && forcing_->global()) horizon_ = std::min(horizon_, next_kick_);
+  const uint32_t m = grid_.per_side(), cells = m * m * m;
+  const uint32_t chunks = std::max(1u, std::min(pool_->size(), m / 2));
+  auto layer0 = [&](uint32_t c) { return uint32_t(uint64_t(m) * c / chunks); };
+  // The flattened order goes to kick_slots_ (scratch: the kicks are done with it); chunk 0
+  // writes there directly, the others aside first.
+  cell_start_.resize(size_t(cells) + 1);
+  chunk_order_.resize(chunks);
+  std::vector<uint32_t> count(chunks + 1, 0);
+  pool_->run(chunks, [&](unsigned c) {
+    std::vector<uint32_t>& out = c ? chunk_order_[c] : kick_slots_;
+    flatten_layers(layer0(c), layer0(c + 1), out);
+    count[c + 1] = uint32_t(out.size());
+  });
+  for (uint32_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
+  kick_slots_.resize(n_);
+  cell_start_[cells] = n_;
+  pool_->run(chunks, [&](unsigned c) {
+    if (c > 0) {
+      const uint32_t base = count[c];
+      std::copy_n(chunk_order_[c].data(), count[c + 1] - base, kick_slots_.data() + base);
+      for (uint32_t lc = layer0(c) * m * m; lc < layer0(c + 1) * m * m; ++lc)
+        cell_start_[lc] += base;
+    }
+  });
+  pool_->run(chunks, [&](unsigned c) {
+    for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (this->*offer_layer_)(z);
+  });
+  pool_->run(chunks, [&](unsigned c) { (this->*offer_layer_)(layer0(c + 1) - 1); });
+  // Calendar leaves and the tree's first level in parallel (groups of four leaves).
   tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
-  tree_.build();
+  const uint32_t groups = tree_.groups();
+  pool_->run(chunks, [&](unsigned c) {
+    const uint32_t g0 = uint32_t(uint64_t(groups) * c / chunks),
+                   g1 = uint32_t(uint64_t(groups) * (c + 1) / chunks);
+    for (uint32_t i = 4 * g0; i < std::min(4 * g1, n_); ++i) {
+      const Event& e = ev_[i];
+      tree_.set_leaf(i, e.t_coll < e.t_cross ? e.t_coll : e.t_cross);
+    }
+    tree_.build_groups(g0, g1);
+  });
+  tree_.build_upper();
   ++stats_.rebuilds;
   ++rebuilds_since_reorder_;
-}
-
-// N_k comparable to N: each pair's xi drawn once (in pair order), then in one pass in
-// memory order every particle is brought to t and kicked (looking up its pair slot by id),
-// then one batch re-prediction with the horizon at the next kick. The sums are those of
-// sync_all() followed by the kick loop, term for term.
-void Engine::global_kick(double t, uint64_t step) {
-  forcing_->select_all(step, kick_slots_);
-  forcing_->kicks(step, kick_xi_);
-  stats_.ke_integral += ke_ * (t - t_now_);
-  t_now_ = t;
-  double sum_v2 = 0, gain = 0;
-  const uint32_t* slots = kick_slots_.data();
-  const Vec3* xi = kick_xi_.data();
-  for (uint32_t k = 0; k < n_; ++k) {
-    Particle& a = part_[k];
-    advance(a, t);
-    sum_v2 += norm2(a.v);
-    const uint32_t slot = slots[id_[k]];
-    if (slot == WhiteNoise::kNotKicked) continue;
-    const Vec3 dv = (slot & 1u) ? -xi[slot >> 1] : xi[slot >> 1];
-    gain += dot(a.v, dv) + 0.5 * norm2(dv);
-    a.v += dv;
-  }
-  ke_ = 0.5 * sum_v2;  // = kinetic_energy() before the kick: drops the running round-off
-  stats_.kicks += forcing_->kicked();
-  stats_.injected_energy += gain;
-  ke_ += gain;
-  if (rebuilds_since_reorder_ >= p_.reorder_every) reorder();
-  rebuild();
-}
-
-// Few particles per kick: kick them, then re-predict each; their stale partners are
-// caught lazily by the stamps.
-void Engine::few_kicks(double t, uint64_t step) {
-  forcing_->select_few(step, kick_ids_);
-  double gain = 0;
-  for (uint32_t k = 0; k < kick_ids_.size(); ++k) {
-    Particle& a = part_[index_of_id_[kick_ids_[k]]];
-    advance(a, t);
-    const Vec3 dv = forcing_->kick_for_slot(step, k);
-    gain += dot(a.v, dv) + 0.5 * norm2(dv);
-    a.v += dv;
-    ++ev_[index_of_id_[kick_ids_[k]]].stamp;
-  }
-  for (uint32_t id : kick_ids_) {
-    const uint32_t i = index_of_id_[id];
-    predict_cells(i, 0, 0, CellGrid::kNone);
-    predict_crossing(i);
-    schedule(i);
-  }
-  stats_.kicks += kick_ids_.size();
-  stats_.injected_energy += gain;
-  ke_ += gain;
 }
 
 }  // namespace grangas

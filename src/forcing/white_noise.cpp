@@ -118,7 +118,11 @@ Vec3 WhiteNoise::kick(uint64_t step, uint32_t pair) const {
 void WhiteNoise::kicks(uint64_t step, std::vector<Vec3>& xi) const {
   const uint32_t pairs = p_.kicked / 2;
   xi.resize(pairs);
-  for (uint32_t p = 0; p < pairs; ++p) xi[p] = kick(step, p);
+  kicks(step, xi.data(), 0, pairs);
+}
+
+void WhiteNoise::kicks(uint64_t step, Vec3* xi, uint32_t p0, uint32_t p1) const {
+  for (uint32_t p = p0; p < p1; ++p) xi[p] = kick(step, p);
 }
 
 }  // namespace grangas

@@ -60,6 +60,9 @@ class WhiteNoise {
   }
   // xi[p] = kick(step, p) for every pair p < N_k / 2 (each pair's xi computed once).
   void kicks(uint64_t step, std::vector<Vec3>& xi) const;
+  // The same for pairs [p0, p1) into xi[p0 .. p1) (disjoint ranges may run on threads at once).
+  void kicks(uint64_t step, Vec3* xi, uint32_t p0, uint32_t p1) const;
+  uint32_t pairs() const { return p_.kicked / 2; }
   // Bytes of the scratch arrays.
   size_t bytes() const { return perm_.capacity() * 4 + mark_.capacity(); }
 

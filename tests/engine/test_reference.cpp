@@ -21,28 +21,9 @@ struct Case {
 // below (about two collisions per particle) it stays far below these bounds.
 constexpr double kTimeTol = 1e-8, kStateTol = 1e-7;
 
-void compare(const Case& c) {
-  const double box = std::cbrt(c.n * M_PI / 6 / c.nu);
-  auto pos = lattice_positions(c.n, box);
-  auto vel = maxwellian_velocities(c.n, 1.0, 11);
-  std::optional<WhiteNoiseParams> forcing;
-  if (c.kicked) forcing = WhiteNoiseParams{0.5, 0.05, uint32_t(c.kicked), 5};
-  EngineParams p;
-  p.box_length = box;
-  p.restitution = c.e;
-  p.guard_speed = 1e-9;
-  p.collapse_window = 0;
-  p.forcing = forcing;
-  p.reorder_every = 3;
-  Engine fast(p, pos, vel);
-  std::vector<CollisionRecord> log;
-  fast.set_collision_log(&log);
-  // Several calls, so the synchronise/reorder/rebuild path is exercised too.
-  for (int k = 1; k <= 4; ++k) fast.advance_to(c.t_end * k / 4);
-  testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing);
-  ref.advance_to(c.t_end);
-
-  ASSERT_GT(ref.log().size(), 2u * c.n) << "the run is too short to test anything";
+// The fast engine's collisions and final state against the reference's.
+void compare_logs(const Case& c, double box, const Engine& fast,
+                  const std::vector<CollisionRecord>& log, const testing::ReferenceEngine& ref) {
   for (size_t k = 0; k < std::min(log.size(), ref.log().size()); ++k) {
     const auto& a = log[k];
     const auto& b = ref.log()[k];
@@ -66,15 +47,62 @@ void compare(const Case& c) {
   }
 }
 
-TEST(ReferenceEngine, ElasticDenseSameEvents) { compare({128, 0.214, 1.0, 1.5, 0}); }
-TEST(ReferenceEngine, InelasticSameEvents) { compare({128, 0.15, 0.5, 2.0, 0}); }
-TEST(ReferenceEngine, GlobalKicksSameEvents) { compare({128, 0.214, 0.5, 1.5, 128}); }
-TEST(ReferenceEngine, FewKicksSameEvents) { compare({100, 0.1, 0.3, 3.0, 6}); }
-TEST(ReferenceEngine, DiluteSameEvents) { compare({64, 0.0429, 0.9, 8.0, 0}); }
+// Each case runs on 1 and on 2 threads (the boxes have >= 5 cells a side, so 2 threads
+// really split the batch re-prediction) and with each pair kernel (vector: AVX2 where the
+// CPU has it, the SSE2 baseline; scalar), against one reference run.
+void compare(const Case& c) {
+  const double box = std::cbrt(c.n * M_PI / 6 / c.nu);
+  auto pos = lattice_positions(c.n, box);
+  auto vel = maxwellian_velocities(c.n, 1.0, 11);
+  std::optional<WhiteNoiseParams> forcing;
+  if (c.kicked) forcing = WhiteNoiseParams{0.5, 0.05, uint32_t(c.kicked), 5};
+  testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing);
+  ref.advance_to(c.t_end);
+  ASSERT_GT(ref.log().size(), 2u * c.n) << "the run is too short to test anything";
+  using Simd = EngineParams::Simd;
+  for (unsigned threads : {1u, 2u})
+    for (Simd simd : {Simd::Auto, Simd::Baseline, Simd::Scalar}) {
+      SCOPED_TRACE(::testing::Message() << threads << " thread(s), kernel " << int(simd));
+      EngineParams p;
+      p.box_length = box;
+      p.restitution = c.e;
+      p.guard_speed = 1e-9;
+      p.collapse_window = 0;
+      p.forcing = forcing;
+      p.reorder_every = 3;
+      p.threads = threads;
+      p.simd = simd;
+      Engine fast(p, pos, vel);
+      ASSERT_EQ(fast.threads(), threads);
+      std::vector<CollisionRecord> log;
+      fast.set_collision_log(&log);
+      // Several calls, so the synchronise/reorder/rebuild path is exercised too.
+      for (int k = 1; k <= 4; ++k) fast.advance_to(c.t_end * k / 4);
+      compare_logs(c, box, fast, log, ref);
+    }
+}
+
+TEST(ReferenceEngine, ElasticDenseSameEvents) {
+  compare({128, 0.214, 1.0, 1.5, 0});
+}
+TEST(ReferenceEngine, InelasticSameEvents) {
+  compare({128, 0.15, 0.5, 2.0, 0});
+}
+TEST(ReferenceEngine, GlobalKicksSameEvents) {
+  compare({128, 0.214, 0.5, 1.5, 128});
+}
+TEST(ReferenceEngine, FewKicksSameEvents) {
+  compare({100, 0.1, 0.3, 3.0, 6});
+}
+TEST(ReferenceEngine, DiluteSameEvents) {
+  compare({64, 0.0429, 0.9, 8.0, 0});
+}
 // e = 0.1 at high density: clusters form in which a few spheres recollide ~1e-11 apart (a
 // guarded near-collapse), and there the order of events is set by round-off. Up to the first
 // such burst (t ~ 1.35 for this seed) the fast engine must find every collision the reference does.
-TEST(ReferenceEngine, VeryInelasticDenseSameEvents) { compare({128, 0.214, 0.1, 1.2, 128}); }
+TEST(ReferenceEngine, VeryInelasticDenseSameEvents) {
+  compare({128, 0.214, 0.1, 1.2, 128});
+}
 
 }  // namespace
 }  // namespace grangas

@@ -1,0 +1,83 @@
+// engine/kicks.cpp — the kicks of the white-noise forcing (Sec. II): all particles at once
+// (then one batch re-prediction) or a few, each re-predicted alone.
+#include <algorithm>
+#include <vector>
+
+#include "engine/engine.hpp"
+
+namespace grangas {
+
+// N_k comparable to N: each pair's xi drawn once (pairs split over the threads), then every
+// particle is brought to t and kicked (looking up its pair slot by id), then one batch
+// re-prediction with the horizon at the next kick. The energy sums are taken over fixed
+// blocks of kSumBlock particles in memory order and the block sums added in block order,
+// so they do not depend on the number of threads.
+void Engine::global_kick(double t, uint64_t step) {
+  constexpr uint32_t kSumBlock = 4096;
+  forcing_->select_all(step, kick_slots_);
+  const uint32_t pairs = forcing_->pairs();
+  kick_xi_.resize(pairs);
+  const unsigned tasks = pool_->size();
+  pool_->run(tasks, [&](unsigned c) {
+    forcing_->kicks(step, kick_xi_.data(), uint32_t(uint64_t(pairs) * c / tasks),
+                    uint32_t(uint64_t(pairs) * (c + 1) / tasks));
+  });
+  stats_.ke_integral += ke_ * (t - t_now_);
+  t_now_ = t;
+  const uint32_t blocks = (n_ + kSumBlock - 1) / kSumBlock;
+  std::vector<double> sum_v2(blocks, 0.0), gain(blocks, 0.0);
+  const uint32_t* slots = kick_slots_.data();
+  const Vec3* xi = kick_xi_.data();
+  pool_->run(tasks, [&](unsigned c) {
+    const uint32_t b1 = uint32_t(uint64_t(blocks) * (c + 1) / tasks);
+    for (uint32_t b = uint32_t(uint64_t(blocks) * c / tasks); b < b1; ++b) {
+      double s = 0, g = 0;
+      for (uint32_t k = b * kSumBlock; k < std::min(n_, (b + 1) * kSumBlock); ++k) {
+        Particle& a = part_[k];
+        advance(a, t);
+        s += norm2(a.v);
+        const uint32_t slot = slots[id_[k]];
+        if (slot == WhiteNoise::kNotKicked) continue;
+        const Vec3 dv = (slot & 1u) ? -xi[slot >> 1] : xi[slot >> 1];
+        g += dot(a.v, dv) + 0.5 * norm2(dv);
+        a.v += dv;
+      }
+      sum_v2[b] = s;
+      gain[b] = g;
+    }
+  });
+  double total_v2 = 0, total_gain = 0;
+  for (uint32_t b = 0; b < blocks; ++b) total_v2 += sum_v2[b], total_gain += gain[b];
+  ke_ = 0.5 * total_v2;  // the kinetic energy before the kick: drops the running round-off
+  stats_.kicks += forcing_->kicked();
+  stats_.injected_energy += total_gain;
+  ke_ += total_gain;
+  if (rebuilds_since_reorder_ >= p_.reorder_every) reorder();
+  rebuild();
+}
+
+// Few particles per kick: kick them, then re-predict each; their stale partners are
+// caught lazily by the stamps.
+void Engine::few_kicks(double t, uint64_t step) {
+  forcing_->select_few(step, kick_ids_);
+  double gain = 0;
+  for (uint32_t k = 0; k < kick_ids_.size(); ++k) {
+    Particle& a = part_[index_of_id_[kick_ids_[k]]];
+    advance(a, t);
+    const Vec3 dv = forcing_->kick_for_slot(step, k);
+    gain += dot(a.v, dv) + 0.5 * norm2(dv);
+    a.v += dv;
+    ++ev_[index_of_id_[kick_ids_[k]]].stamp;
+  }
+  for (uint32_t id : kick_ids_) {
+    const uint32_t i = index_of_id_[id];
+    predict_cells(i, 0, 0, CellGrid::kNone);
+    predict_crossing(i);
+    schedule(i);
+  }
+  stats_.kicks += kick_ids_.size();
+  stats_.injected_energy += gain;
+  ke_ += gain;
+}
+
+}  // namespace grangas

@@ -1,0 +1,108 @@
+// The engine's batch work on threads and its pair kernels: any thread count and any kernel
+// give the same trajectory bit for bit (collision log, state, counters), and a run resumed
+// on another thread count continues it exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "engine/engine.hpp"
+#include "engine/initial_state.hpp"
+
+namespace grangas {
+namespace {
+
+struct Result {
+  std::vector<CollisionRecord> log;
+  Snapshot snap;
+  EngineStats stats;
+};
+
+using Simd = EngineParams::Simd;
+
+EngineParams params(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd::Auto) {
+  EngineParams p;
+  p.box_length = std::cbrt(n * M_PI / 6 / 0.214);
+  p.restitution = e;
+  p.guard_speed = 1e-8;
+  p.collapse_window = 1e-9;
+  p.reorder_every = 3;  // the spatial reorder runs between rebuilds too
+  p.reorder_interval = heated ? 0.0 : 0.3;
+  if (heated) p.forcing = WhiteNoiseParams{1.0, 0.02, n, 7};
+  p.threads = threads;
+  p.simd = simd;
+  return p;
+}
+
+Result run(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd::Auto) {
+  const EngineParams p = params(n, e, heated, threads, simd);
+  Engine eng(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 3));
+  EXPECT_EQ(eng.threads(), threads);
+  Result r;
+  eng.set_collision_log(&r.log);
+  for (int k = 1; k <= 3; ++k) eng.advance_to(0.4 * k);
+  r.snap = eng.snapshot();
+  r.stats = eng.stats();
+  return r;
+}
+
+void expect_same(const Result& a, const Result& b) {
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (size_t k = 0; k < a.log.size(); ++k) {
+    ASSERT_EQ(a.log[k].time, b.log[k].time) << "collision " << k;
+    ASSERT_EQ(a.log[k].id_a, b.log[k].id_a) << "collision " << k;
+    ASSERT_EQ(a.log[k].id_b, b.log[k].id_b) << "collision " << k;
+  }
+  ASSERT_EQ(a.snap.id, b.snap.id);
+  EXPECT_EQ(0, std::memcmp(a.snap.pos.data(), b.snap.pos.data(), a.snap.pos.size() * sizeof(Vec3)));
+  EXPECT_EQ(0, std::memcmp(a.snap.vel.data(), b.snap.vel.data(), a.snap.vel.size() * sizeof(Vec3)));
+  EXPECT_EQ(a.stats.cell_crossings, b.stats.cell_crossings);
+  EXPECT_EQ(a.stats.stale_events, b.stats.stale_events);
+  EXPECT_EQ(a.stats.ke_integral, b.stats.ke_integral);
+  EXPECT_EQ(a.stats.virial, b.stats.virial);
+  EXPECT_EQ(a.stats.injected_energy, b.stats.injected_energy);
+  EXPECT_EQ(a.stats.dissipated_energy, b.stats.dissipated_energy);
+}
+
+// 3000 spheres: 17 cells a side, so 2 and 3 threads split the layers into real chunks.
+TEST(EngineThreads, HeatedSameTrajectoryForAnyThreadCount) {
+  const Result one = run(3000, 0.5, true, 1);
+  ASSERT_GT(one.stats.rebuilds, 50u) << "the batch path must be exercised";
+  ASSERT_GT(one.log.size(), 3000u);
+  expect_same(one, run(3000, 0.5, true, 2));
+  expect_same(one, run(3000, 0.5, true, 3));
+  // The pair kernels of the batch: vector (AVX2 here if the CPU has it), SSE2, scalar.
+  expect_same(one, run(3000, 0.5, true, 2, Simd::Scalar));
+  expect_same(one, run(3000, 0.5, true, 1, Simd::Baseline));
+}
+
+TEST(EngineThreads, ElasticSameTrajectoryForAnyThreadCount) {
+  const Result one = run(3000, 1.0, false, 1);
+  ASSERT_GT(one.log.size(), 3000u);
+  expect_same(one, run(3000, 1.0, false, 2));
+}
+
+// Checkpoint on 2 threads, resume on 1 (and the other way): the same numbers as the
+// uninterrupted run.
+TEST(EngineThreads, ResumeOnAnotherThreadCount) {
+  for (const auto& [before, after] : {std::pair{2u, 1u}, std::pair{1u, 2u}}) {
+    const uint32_t n = 3000;
+    const EngineParams p = params(n, 0.5, true, before);
+    Engine a(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 3));
+    a.advance_to(0.5);
+    const Snapshot s = a.snapshot();
+    const EngineStats stats = a.stats();
+    const uint64_t step = a.kick_step();
+    a.advance_to(1.0);
+    std::vector<Vec3> pos(n), vel(n);
+    for (uint32_t k = 0; k < n; ++k) pos[s.id[k]] = s.pos[k], vel[s.id[k]] = s.vel[k];
+    Engine b(params(n, 0.5, true, after), pos, vel, s.time, step);
+    b.restore_stats(stats);
+    b.advance_to(1.0);
+    expect_same({{}, a.snapshot(), a.stats()}, {{}, b.snapshot(), b.stats()});
+    EXPECT_GT(a.stats().collisions, stats.collisions + 1000);
+  }
+}
+
+}  // namespace
+}  // namespace grangas
