@@ -33,6 +33,7 @@ struct RunArgs {
   std::string resume_dir;
   bool quiet = false;
   bool dry_run = false;
+  int threads = 0;
 };
 
 int run_command(const RunArgs& args) {
@@ -44,6 +45,7 @@ int run_command(const RunArgs& args) {
     RunOptions options;
     options.out_dir = args.resume_dir;
     options.quiet = args.quiet;
+    options.engine_threads = args.threads;
     const Config config = load_run_config(options.out_dir);  // checks before anything runs
     install_stop_handlers();
     if (!args.overrides.empty()) {
@@ -64,6 +66,7 @@ int run_command(const RunArgs& args) {
   RunOptions options;
   options.out_dir = args.out_dir.empty() ? default_out_dir() : args.out_dir;
   options.quiet = args.quiet;
+  options.engine_threads = args.threads;
   if (!is_prepared_dir(options.out_dir, args.config_path)) check_out_dir(options.out_dir, true);
   install_stop_handlers();
   if (mpi_launched()) return run_replicas_mpi(config, options);
@@ -88,6 +91,10 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--resume", args->resume_dir,
                   "Continue the run in DIR from its last intact checkpoint (config from "
                   "DIR/config.toml); the result equals the uninterrupted run bit for bit");
+  app->add_option("--threads", args->threads,
+                  "Threads of each engine's batch work for this process (overrides "
+                  "engine.threads, also with --resume; results do not depend on it)")
+      ->check(CLI::Range(1, 256));
   app->add_flag("--quiet,-q", args->quiet, "No progress output");
   app->add_flag("--dry-run", args->dry_run,
                 "Check the configuration, print it fully resolved and exit without running");

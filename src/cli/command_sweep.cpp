@@ -1,4 +1,4 @@
-// cli/command_sweep.cpp — `grangas sweep SWEEP.toml --out DIR [--slurm]`: a grid of runs,
+// cli/command_sweep.cpp — `grangas sweep SWEEP.toml --out DIR [-j K] [--slurm]`: a grid of runs,
 // each in its own directory, with a sweep table; under mpirun the points are shared out
 // over the ranks. Every point's configuration is checked before anything is written.
 #include <fmt/format.h>
@@ -25,6 +25,7 @@ struct SweepArgs {
   std::string out_dir;
   bool slurm = false;
   bool quiet = false;
+  int jobs = 1;
 };
 
 int sweep_command(const SweepArgs& args) {
@@ -50,6 +51,7 @@ int sweep_command(const SweepArgs& args) {
   SweepOptions options;
   options.out_dir = args.out_dir;
   options.quiet = args.quiet;
+  options.jobs = args.jobs;
   return run_sweep(spec, options);
 }
 
@@ -68,6 +70,10 @@ Command add_sweep_command(CLI::App& parent) {
   app->add_flag("--slurm", args->slurm,
                 "Write the point configs and a Slurm array script (one task per point) instead "
                 "of running");
+  app->add_option("--jobs,-j", args->jobs,
+                  "Points run at once in this process, sharing the cores (default 1; ignored "
+                  "under mpirun, where every rank takes points)")
+      ->check(CLI::Range(1, 256));
   app->add_flag("--quiet,-q", args->quiet, "No line per finished point");
   return {app, [args] { return sweep_command(*args); }};
 }

@@ -57,6 +57,9 @@ struct RunConfig {
 struct EngineConfig {
   double collapse_guard = 1e-8;  // normal speeds below this (units of sqrt(T)) collide elastically
   bool check_overlaps = false;   // all-pairs overlap check at every data set (O(N^2), for tests)
+  // threads of the engine's batch work; 0 = all cores (shared by replicas run at once).
+  // Results do not depend on it, so a run may resume with another value.
+  int threads = 0;
   bool operator==(const EngineConfig&) const = default;
 };
 

@@ -165,6 +165,8 @@ inline const Key<EngineConfig> kEngineKeys[] = {
    "units of sqrt(T)"},
   {"check_overlaps", &EngineConfig::check_overlaps, "true or false", any(),
    "O(N^2) check per data set"},
+  {"threads", &EngineConfig::threads, "an integer in [0, 256] (0 = all cores)",
+   closed(0, 256, " (integer)"), "batch threads, 0 = all cores"},
 };
 
 using measure::MeasureParams;

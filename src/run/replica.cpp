@@ -58,6 +58,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   Config rc = job.config;
   rc.run.seed = st.seed;
   EngineParams ep = engine_params(plan, rc);
+  ep.threads = job.engine_threads;
   if (resume && ep.forcing) ep.forcing->strength = st.strength;
   std::optional<StartState> start;
   if (!resume) start = start_state(job.config, plan, st.seed);

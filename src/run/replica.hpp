@@ -35,6 +35,7 @@ struct ReplicaJob {
   // Fraction of this replica's work done (equilibration counts as one data set), and a
   // short status ("T = 1.0031").
   std::function<void(double, const std::string&)> progress;
+  unsigned engine_threads = 1;  // threads of the engine's batch work (results do not depend on it)
 };
 
 // Runs the replica from `resume` (a loaded checkpoint) or from the start, checkpointing

@@ -81,6 +81,7 @@ std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::pat
   Config saved = parse_config(c->state.config_toml);
   saved.output = config.output;  // checkpoint and progress intervals may change on resume
   saved.run.data_sets = config.run.data_sets;  // and the data sets may grow (run/extend.hpp)
+  saved.engine.threads = config.engine.threads;  // so may the thread count (same results)
   if (!(saved == config) || c->state.replica != k || c->state.replicas != r)
     throw InputError(fmt::format("checkpoint '{}' belongs to another configuration than '{}'",
                                  c->file.string(), (dir / "config.toml").string()));
@@ -89,7 +90,8 @@ std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::pat
 }
 
 ReplicaJob make_job(const Config& config, const RunPlan& plan, const fs::path& dir, uint32_t k,
-                    RunLog& log, std::function<void(double, const std::string&)> progress) {
+                    RunLog& log, std::function<void(double, const std::string&)> progress,
+                    unsigned engine_threads) {
   const auto r = uint32_t(config.run.replicas);
   const std::string prefix = r > 1 ? fmt::format("[replica {}] ", k) : std::string();
   return ReplicaJob{config,
@@ -97,7 +99,8 @@ ReplicaJob make_job(const Config& config, const RunPlan& plan, const fs::path& d
                     k,
                     replica_dir(dir, k, r),
                     [&log, prefix](const std::string& s) { log(prefix + s); },
-                    std::move(progress)};
+                    std::move(progress),
+                    engine_threads};
 }
 
 void report_stop(RunLog& log, const fs::path& dir, const std::vector<ReplicaState>& reps) {
@@ -136,22 +139,28 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
       double sum = 0;
       for (double x : frac) sum += x;
       bar.update(sum, status);
+      if (options.on_progress) options.on_progress(sum / double(r));
     };
   };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned threads = std::min<unsigned>(r, options.threads > 0 ? options.threads : hw);
+  // The cores are shared by the replicas that run at once (engine.threads = 0).
+  const unsigned engine_threads = options.engine_threads > 0  ? unsigned(options.engine_threads)
+                                  : config.engine.threads > 0 ? unsigned(config.engine.threads)
+                                                              : std::max(1u, hw / threads);
   std::vector<ReplicaState> states(r);
   std::vector<std::exception_ptr> errors(r);
   std::atomic<uint32_t> next{0};
   auto worker = [&] {
     for (uint32_t k = next++; k < r; k = next++) {
       try {
-        states[k] = run_replica(make_job(config, plan, dir, k, log, progress_of(k)), resume[k]);
+        states[k] = run_replica(make_job(config, plan, dir, k, log, progress_of(k), engine_threads),
+                                resume[k]);
       } catch (...) {
         errors[k] = std::current_exception();
       }
     }
   };
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned threads = std::min<unsigned>(r, options.threads > 0 ? options.threads : hw);
   if (threads <= 1) {
     worker();
   } else {
@@ -268,8 +277,12 @@ ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t 
   RunLog log(dir / "run.log", !quiet);
   if (replica == 0 && !resume) log_header(log, config, plan);
   for (const std::string& w : warnings) log(w);
-  return run_replica(make_job(config, plan, dir, replica, log, [](double, const std::string&) {}),
-                     std::move(resume));
+  // One process per core under a launcher: all cores only when engine.threads asks for them.
+  const unsigned engine_threads = config.engine.threads > 0 ? unsigned(config.engine.threads) : 1;
+  return run_replica(
+      make_job(
+          config, plan, dir, replica, log, [](double, const std::string&) {}, engine_threads),
+      std::move(resume));
 }
 
 PoolOutcome finish_run(const Config& config, const fs::path& dir, bool quiet) {

@@ -20,6 +20,11 @@ struct RunOptions {
   bool quiet = false;         // no progress output
   bool print_summary = true;  // print the key numbers at the end
   int threads = 0;            // replicas run at once; 0 = min(R, hardware threads)
+  // threads of each engine's batch work; 0 = engine.threads of the config (whose 0 means the
+  // cores divided among the replicas run at once). Results do not depend on it.
+  int engine_threads = 0;
+  // Called (under a lock) with the fraction of the run done, e.g. for a sweep's overall line.
+  std::function<void(double)> on_progress;
 };
 
 // Runs the simulation described by `config` from the start and writes config.toml,

@@ -61,13 +61,16 @@ PointOutcome record_failure(const fs::path& dir, int exit_code, const std::strin
   return o;
 }
 
-PointOutcome run_point(const Config& config, const fs::path& dir) {
+PointOutcome run_point(const Config& config, const fs::path& dir, int engine_threads,
+                       std::function<void(double)> progress) {
   try {
     prepare_run_dir(config, dir);
     RunOptions options;
     options.out_dir = dir.string();
     options.quiet = true;
     options.print_summary = false;
+    options.engine_threads = engine_threads;
+    options.on_progress = std::move(progress);
     const int code = resume_simulation(options);
     if (stop_signal() != 0 && code >= 128) {
       PointOutcome o;

@@ -2,6 +2,7 @@
 // table records about it.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -24,7 +25,11 @@ std::optional<PointOutcome> finished_outcome(const std::filesystem::path& dir);
 // Runs the point in `dir` to the end in this process (replicas on threads), resuming from
 // its checkpoints if it was interrupted. Errors become a failed outcome, recorded in
 // dir/summary.json when the directory can be written.
-PointOutcome run_point(const Config& config, const std::filesystem::path& dir);
+// engine_threads: threads of each engine's batch work (0 = as the config says); progress:
+// the fraction of the point done, from time to time (may be empty).
+PointOutcome run_point(const Config& config, const std::filesystem::path& dir,
+                       int engine_threads = 0,
+                       std::function<void(double)> progress = {});
 
 // The outcome after the point's summary.json was written with this exit code.
 PointOutcome outcome_of_summary(const nlohmann::json& summary, int exit_code);

@@ -4,13 +4,18 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/progress.hpp"
 #include "run/stop.hpp"
 #include "sweep/mpi_run.hpp"
 #include "sweep/sweep_table.hpp"
@@ -70,24 +75,69 @@ std::string point_line(const std::string& name, const PointOutcome& o, size_t do
   return s;
 }
 
+// Points in sweep order on `jobs` threads (each takes the next pending point). The engines
+// share the cores: a point whose config leaves engine.threads at 0 gets cores / jobs. One
+// overall line (Progress: fraction of the points done, rate, ETA) counts running points by
+// the fraction their replicas report.
 int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   if (mpi_launched()) return run_sweep_mpi(spec, options);
   std::vector<PointOutcome> rows = open_sweep_dir(spec, options.out_dir);
-  size_t done = 0;
-  for (const PointOutcome& r : rows) done += r.status != "pending";
-  for (size_t p = 0; p < rows.size(); ++p) {
-    if (rows[p].status != "pending") continue;
-    if (stop_signal() != 0) break;
-    const SweepPoint& pt = spec.points[p];
-    rows[p] = run_point(pt.config, fs::path(options.out_dir) / pt.name);
-    if (rows[p].status == "interrupted") {
-      rows[p].status = "pending";
-      break;
+  std::vector<size_t> todo;
+  for (size_t p = 0; p < rows.size(); ++p)
+    if (rows[p].status == "pending") todo.push_back(p);
+  size_t done = rows.size() - todo.size();
+  const unsigned jobs = unsigned(
+      std::clamp<size_t>(size_t(std::max(1, options.jobs)), 1, std::max<size_t>(1, todo.size())));
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  std::mutex mu;
+  std::vector<double> running(rows.size(), 0.0);  // fraction done of each running point
+  Progress bar("grangas sweep", double(rows.size()), 5.0, options.quiet || jobs == 1);
+  auto report = [&] {  // under mu
+    double sum = double(done);
+    for (double f : running) sum += f;
+    bar.update(sum, fmt::format("{} of {} points done", done, rows.size()));
+  };
+  std::atomic<size_t> next{0};
+  bool stopped = false;
+  auto worker = [&] {
+    for (size_t q = next++; q < todo.size(); q = next++) {
+      const size_t p = todo[q];
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (stopped || stop_signal() != 0) return;
+      }
+      const SweepPoint& pt = spec.points[p];
+      const int engine_threads =
+          jobs > 1 && pt.config.engine.threads == 0 ? int(std::max(1u, hw / jobs)) : 0;
+      PointOutcome o = run_point(pt.config, fs::path(options.out_dir) / pt.name, engine_threads,
+                                 [&, p](double f) {
+                                   std::lock_guard<std::mutex> lock(mu);
+                                   running[p] = f;
+                                   report();
+                                 });
+      std::lock_guard<std::mutex> lock(mu);
+      running[p] = 0;
+      if (o.status == "interrupted") {
+        o.status = "pending";
+        rows[p] = o;
+        stopped = true;
+        return;
+      }
+      rows[p] = o;
+      ++done;
+      write_sweep_table(options.out_dir, spec, rows);
+      if (!options.quiet) std::cerr << point_line(pt.name, rows[p], done, rows.size()) << '\n';
+      report();
     }
-    ++done;
-    write_sweep_table(options.out_dir, spec, rows);
-    if (!options.quiet) std::cerr << point_line(pt.name, rows[p], done, rows.size()) << '\n';
+  };
+  if (jobs <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    for (std::thread& t : pool) t.join();
   }
+  bar.finish();
   write_sweep_table(options.out_dir, spec, rows);
   const int code = sweep_exit_code(rows);
   if (code >= 128)

@@ -18,6 +18,7 @@ namespace grangas {
 struct SweepOptions {
   std::string out_dir;
   bool quiet = false;  // no line per point
+  int jobs = 1;        // points run at once in this process (not under mpirun)
 };
 
 // Refuses (InputError) a DIR that exists and holds something other than this sweep. Every
@@ -26,7 +27,8 @@ void check_sweep_dir(const SweepSpec& spec, const std::string& out_dir);
 // Writes DIR/sweep.toml and the table of what DIR already holds; returns the rows.
 std::vector<PointOutcome> open_sweep_dir(const SweepSpec& spec, const std::string& out_dir);
 
-// Runs the sweep in this process (points in turn) or, under mpirun, over all ranks.
+// Runs the sweep in this process (options.jobs points at once) or, under mpirun, over all
+// ranks (jobs is then ignored: one point or replica per rank).
 int run_sweep(const SweepSpec& spec, const SweepOptions& options);
 
 // Exit code of a finished sweep from its rows.
