@@ -262,6 +262,22 @@ Snapshot Engine::snapshot() const {
   return s;
 }
 
+void Engine::state_by_id(std::vector<Vec3>& pos, std::vector<Vec3>& vel) const {
+  pos.resize(n_);
+  vel.resize(n_);
+  const double l = p_.box_length;
+  for (uint32_t k = 0; k < n_; ++k) {
+    const Particle& a = part_[k];
+    Vec3 r = a.r + (t_now_ - a.t) * a.v;  // as snapshot() computes it
+    for (int d = 0; d < 3; ++d) {
+      if (r[d] < 0) r[d] += l;
+      if (r[d] >= l) r[d] -= l;
+    }
+    pos[id_[k]] = r;
+    vel[id_[k]] = a.v;
+  }
+}
+
 double Engine::min_pair_distance_all_pairs() const {
   const double l = p_.box_length, half = 0.5 * l;
   double best = 1e300;

@@ -96,6 +96,9 @@ class Engine {
   double kinetic_energy() const;  // exact sum, O(N)
   Vec3 momentum() const;          // exact sum, O(N)
   Snapshot snapshot() const;      // positions and velocities at time()
+  // The same positions and velocities indexed by id, into pos and vel (resized to N): what a
+  // checkpoint stores, without the snapshot's copy.
+  void state_by_id(std::vector<Vec3>& pos, std::vector<Vec3>& vel) const;
   double box_length() const { return p_.box_length; }
   double noise_strength() const { return forcing_ ? forcing_->strength() : 0.0; }
   void set_noise_strength(double f);

@@ -33,21 +33,36 @@ std::mutex& planner_mutex() {
 }  // namespace
 
 struct FftGrid::Impl {
-  double* real = nullptr;       // G x G x 2(G/2+1), in-place r2c
-  fftw_complex* lon = nullptr;  // running k^.p_k
+  // G x G x 2(G/2+1), in-place r2c: the only grid. Held only inside spectra() (open() /
+  // close()), so that it does not add to the memory of the rest of the run (the engine, the
+  // checkpoints); planning with FFTW_ESTIMATE each time costs milliseconds.
+  double* real = nullptr;
   fftw_plan plan = nullptr;
-  // Per axis index: k component, shot-noise factor, and taper / window^2 (the product over the
-  // three axes of these separable factors is the per-mode weight; no exp() per mode).
-  std::vector<double> kax, shot, weight;
-  std::vector<double> modes;  // k vectors per m^2
-  ~Impl() {
+  void open(int g, int threads) {
+    const std::size_t ncomplex = std::size_t(g) * g * (g / 2 + 1);
+    real = fftw_alloc_real(2 * ncomplex);
+    if (!real) throw std::bad_alloc();
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    fftw_init_threads();
+    fftw_plan_with_nthreads(threads);
+    plan =
+        fftw_plan_dft_r2c_3d(g, g, g, real, reinterpret_cast<fftw_complex*>(real), FFTW_ESTIMATE);
+    if (!plan) throw std::runtime_error("fft grid: FFTW plan failed");
+  }
+  void close() {
     if (plan) {
       std::lock_guard<std::mutex> lock(planner_mutex());
       fftw_destroy_plan(plan);
     }
     fftw_free(real);
-    fftw_free(lon);
+    plan = nullptr;
+    real = nullptr;
   }
+  // Per axis index: k component, shot-noise factor, and taper / window^2 (the product over the
+  // three axes of these separable factors is the per-mode weight; no exp() per mode).
+  std::vector<double> kax, shot, weight;
+  std::vector<double> modes;  // k vectors per m^2
+  ~Impl() { close(); }
 };
 
 FftGrid::FftGrid(double box_length, double spacing, int threads)
@@ -57,18 +72,6 @@ FftGrid::FftGrid(double box_length, double spacing, int threads)
   h_ = l_ / g_;
   s_ = 1.2 * h_;
   m2_max_ = (g_ / 2 - 1) * (g_ / 2 - 1);
-  const std::size_t nz = g_ / 2 + 1, ncomplex = std::size_t(g_) * g_ * nz;
-  impl_->real = fftw_alloc_real(2 * ncomplex);
-  impl_->lon = fftw_alloc_complex(ncomplex);
-  if (!impl_->real || !impl_->lon) throw std::bad_alloc();
-  {
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    fftw_init_threads();
-    fftw_plan_with_nthreads(threads_);
-    impl_->plan = fftw_plan_dft_r2c_3d(g_, g_, g_, impl_->real,
-                                       reinterpret_cast<fftw_complex*>(impl_->real), FFTW_ESTIMATE);
-  }
-  if (!impl_->plan) throw std::runtime_error("fft grid: FFTW plan failed");
   impl_->weight.resize(g_), impl_->shot.resize(g_), impl_->kax.resize(g_);
   for (int i = 0; i < g_; ++i) {
     const int m = i < g_ / 2 ? i : i - g_;
@@ -92,14 +95,19 @@ FftGrid::FftGrid(double box_length, double spacing, int threads)
 
 FftGrid::~FftGrid() = default;
 
-// Cloud-in-cell: each particle's charge (1 or v_a) shared among the 8 surrounding grid points.
+// Cloud-in-cell: each particle's charge (1; v_a for component a < 3; v_0 + v_1, v_0 + v_2,
+// v_1 + v_2 for components 4, 5, 6)
+// shared among the 8 surrounding grid points.
 void FftGrid::assign(const std::vector<Vec3>& pos, const std::vector<Vec3>* vel, int component) {
   const std::size_t nzp = 2 * (g_ / 2 + 1);
   double* f = impl_->real;
   std::memset(f, 0, sizeof(double) * std::size_t(g_) * g_ * nzp);
   const double inv_h = 1.0 / h_;
   for (std::size_t i = 0; i < pos.size(); ++i) {
-    const double q = vel ? (*vel)[i][component] : 1.0;
+    const double q = !vel ? 1.0
+                     : component < 3
+                         ? (*vel)[i][component]
+                         : (*vel)[i][component == 6 ? 1 : 0] + (*vel)[i][component == 4 ? 1 : 2];
     int i0[3];
     double w1[3];
     for (int a = 0; a < 3; ++a) {
@@ -132,8 +140,12 @@ PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec
   const double n_part = double(pos.size());
   PairSpectra sp;
   for (auto* v : {&sp.nn, &sp.tr, &sp.kck}) v->assign(m2_max_ + 1, 0.0);
+  impl_->open(g_, threads_);
+  struct Closer {
+    Impl& im;
+    ~Closer() { im.close(); }
+  } closer{*impl_};
   auto* out = reinterpret_cast<std::complex<double>*>(impl_->real);
-  auto* lon = reinterpret_cast<std::complex<double>*>(impl_->lon);
   // Loops over the half spectrum; kz = 0 modes appear with both signs of (kx, ky), so weight 1.
   auto for_modes = [&](auto&& body) {
     auto rows = [&](int t) {
@@ -179,33 +191,55 @@ PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec
     acc[t][m2] += wz * wt * (std::norm(out[idx]) - n_part * shot);
   });
   flush(sp.nn);
-  // Momentum components: trace part directly, longitudinal part through the running k^.p_k.
-  std::memset(static_cast<void*>(lon), 0, sizeof(std::complex<double>) * std::size_t(g) * g * nz);
-  for (int a = 0; a < 3; ++a) {
+  // Momentum components. kck needs |k^.p_k|^2 = sum_ab k^_a k^_b Re(p_a p_b*), whose cross
+  // terms come from the transforms of v_a + v_b (Re(p_a p_b*) = (|p_a + p_b|^2 - |p_a|^2 -
+  // |p_b|^2) / 2): six transforms through one grid instead of two grids (at the paper's
+  // N = 477,500 one grid is 330 bytes per particle). Each transform adds its share to the bins.
+  auto khat = [&](int ix, int iy, int iz, double* kh) {
+    const double inv = 1.0 / std::sqrt(k2_of(ix, iy, iz));
+    kh[0] = im.kax[ix] * inv, kh[1] = im.kax[iy] * inv, kh[2] = im.kax[iz] * inv;
+  };
+  for (int a = 0; a < 3; ++a) {  // |p_a|^2: the trace, and k^_a (k^_a - sum_{b != a} k^_b) in kck
     assign(pos, &vel, a);
     fftw_execute(impl_->plan);
     for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
       double wt, shot;
       factor(ix, iy, iz, wt, shot);
       acc[t][m2] += wz * wt * (std::norm(out[idx]) - self_m[a][a] * shot);
-      if (m2 > 0) {
-        const int ia[3] = {ix, iy, iz};
-        lon[idx] += (im.kax[ia[a]] / std::sqrt(k2_of(ix, iy, iz))) * out[idx];
-      }
     });
     flush(sp.tr);
+    for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
+      if (m2 == 0) return;
+      double wt, shot, kh[3];
+      factor(ix, iy, iz, wt, shot);
+      khat(ix, iy, iz, kh);
+      const double c = kh[a] * (kh[a] - kh[(a + 1) % 3] - kh[(a + 2) % 3]);
+      acc[t][m2] += wz * wt * c * std::norm(out[idx]);
+    });
+    flush(sp.kck);
   }
-  for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
+  for (int a = 0; a < 3; ++a) {  // |p_a + p_b|^2 with weight k^_a k^_b, pairs (0,1) (0,2) (1,2)
+    const int first = a == 2 ? 1 : 0, b = a == 0 ? 1 : 2;
+    assign(pos, &vel, 4 + a);
+    fftw_execute(impl_->plan);
+    for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
+      if (m2 == 0) return;
+      double wt, shot, kh[3];
+      factor(ix, iy, iz, wt, shot);
+      khat(ix, iy, iz, kh);
+      acc[t][m2] += wz * wt * kh[first] * kh[b] * std::norm(out[idx]);
+    });
+    flush(sp.kck);
+  }
+  for_modes([&](int t, std::size_t, int ix, int iy, int iz, int m2, double wz) {  // self term
     if (m2 == 0) return;
-    double wt, shot;
+    double wt, shot, kh[3];
     factor(ix, iy, iz, wt, shot);
-    const double k2 = k2_of(ix, iy, iz);
-    const double kh[3] = {im.kax[ix], im.kax[iy], im.kax[iz]};
+    khat(ix, iy, iz, kh);
     double self = 0;
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b) self += kh[a] * kh[b] * self_m[a][b];
-    self /= k2;
-    acc[t][m2] += wz * wt * (std::norm(lon[idx]) - self * shot);
+    acc[t][m2] -= wz * wt * self * shot;
   });
   flush(sp.kck);
   sp.modes = im.modes;

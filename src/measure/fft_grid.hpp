@@ -37,7 +37,8 @@ class FftGrid {
   double smoothing() const { return s_; }  // Gaussian std per axis of the taper, in sigma
   int m2_max() const { return m2_max_; }   // sphere |m| < G/2
 
-  // vel: peculiar velocities (sum zero). Not thread-safe (one scratch pair of grids).
+  // vel: peculiar velocities (sum zero). Not thread-safe (one scratch grid, G^3 doubles: the
+  // cross terms of kck come from transforms of v_a + v_b, so no second grid is held).
   PairSpectra spectra(const std::vector<Vec3>& pos, const std::vector<Vec3>& vel);
 
  private:

@@ -67,7 +67,9 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
                                           : Engine(ep, st.pos, st.vel, st.time, st.kick_step);
   start.reset();
   if (resume) eng.restore_stats(st.stats);
-  st.engine_state.clear();  // up to date only when a checkpoint is written
+  std::string().swap(st.engine_state);  // up to date only when a checkpoint is written
+  std::vector<Vec3>().swap(st.pos);  // the engine holds the state now; checkpoints refill these
+  std::vector<Vec3>().swap(st.vel);
   measure::Sampler sampler(job.config.measure, plan.box_length);
   if (resume) sampler.restore(st.sampler);
   // output.snapshots: every data set's positions and velocities (io/trajectory_output.hpp);
@@ -78,13 +80,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
 
   Clock::time_point last_checkpoint = Clock::now();
   auto checkpoint = [&] {
-    const Snapshot snap = eng.snapshot();
-    st.pos.assign(snap.pos.size(), Vec3{0, 0, 0});
-    st.vel.assign(snap.vel.size(), Vec3{0, 0, 0});
-    for (size_t k = 0; k < snap.id.size(); ++k) {
-      st.pos[snap.id[k]] = snap.pos[k];
-      st.vel[snap.id[k]] = snap.vel[k];
-    }
+    eng.state_by_id(st.pos, st.vel);  // no snapshot copy: 52 bytes per particle less at the peak
     st.time = eng.time();
     st.kick_step = eng.kick_step();
     st.strength = eng.noise_strength();
@@ -93,8 +89,12 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
     st.sampler = sampler.state();
     st.wall_seconds = wall_before + seconds_since(wall0);
     writer.write(st);
-    st.engine_state.clear();
+    std::string().swap(st.engine_state);  // released, not just emptied: ~150 bytes per particle
     ++st.sequence;
+    if (st.phase != ReplicaPhase::Done) {  // needed again only at the next checkpoint
+      std::vector<Vec3>().swap(st.pos);
+      std::vector<Vec3>().swap(st.vel);
+    }
     last_checkpoint = Clock::now();
   };
   // At a boundary: checkpoint when due or when asked to stop; true = stop here.

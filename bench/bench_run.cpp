@@ -1,0 +1,65 @@
+// bench/bench_run.cpp — memory and speed of a whole `grangas run` process.
+//
+// Runs the grangas executable as a child process on the paper's largest system (N = 477,500,
+// nu = 21.4 %, e = 0.5, global kicks, the default measurements: distributions, Sonine
+// coefficients, velocity correlations with the FFT grid) and prints the child's peak resident
+// memory (wait4's ru_maxrss: the whole process, libraries, engine, samplers, checkpoints),
+// per particle, with its wall and CPU time. A short run (2 data sets of 5 collision times after
+// 2 collisions per particle of equilibration) has the same peak as a long one: every phase that
+// allocates (engine, data set, correlation pass, checkpoint) happens in it.
+//
+//   build-dir/bench/bench_run [N] [extra grangas arguments, e.g. --threads 1]
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+  const long n = argc > 1 ? std::atol(argv[1]) : 477500;
+  char dir_template[] = "/tmp/grangas-bench-run-XXXXXX";
+  if (!mkdtemp(dir_template)) return 1;
+  const std::string out = std::string(dir_template) + "/run";
+  std::vector<std::string> args = {GRANGAS_EXE,
+                                   "run",
+                                   "--quiet",
+                                   "--out",
+                                   out,
+                                   "--set",
+                                   "system.n_particles=" + std::to_string(n),
+                                   "--set",
+                                   "run.data_sets=2",
+                                   "--set",
+                                   "run.data_set_interval=5",
+                                   "--set",
+                                   "run.equilibration=2"};
+  for (int k = 2; k < argc; ++k) args.push_back(argv[k]);
+  std::vector<char*> cargs;
+  for (std::string& a : args) cargs.push_back(a.data());
+  cargs.push_back(nullptr);
+  const auto t0 = std::chrono::steady_clock::now();
+  const pid_t pid = fork();
+  if (pid < 0) return 1;
+  if (pid == 0) {
+    execv(cargs[0], cargs.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage ru{};
+  if (wait4(pid, &status, 0, &ru) != pid) return 1;
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                     1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  const double peak = 1024.0 * double(ru.ru_maxrss);  // kilobytes on Linux
+  std::printf(
+      "[bench_run] grangas run N=%ld (default measurements, 2 data sets): exit %d, "
+      "peak %.0f MB = %.0f B/particle, wall %.1f s, CPU %.1f s\n",
+      n, WIFEXITED(status) ? WEXITSTATUS(status) : -1, peak / 1e6, peak / double(n), wall, cpu);
+  std::string rm = std::string("rm -rf '") + dir_template + "'";
+  if (std::system(rm.c_str()) != 0) return 1;
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : 1;
+}
