@@ -1,5 +1,6 @@
 // Whole runs through run_simulation: the steady state hits the target temperature, the power
-// books balance, and the same config and seed give the same summary bit for bit.
+// books balance, and the same config and seed give the same summary bit for bit (also on
+// another number of engine threads).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,13 +16,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json run_once(const std::vector<std::string>& sets, const std::string& name) {
+nlohmann::json run_once(const std::vector<std::string>& sets, const std::string& name,
+                        int engine_threads = 0) {
   const fs::path dir = fs::temp_directory_path() / ("grangas_test_run_" + name);
   fs::remove_all(dir);
   Config c = parse_config("", sets);
   RunOptions o;
   o.out_dir = dir.string();
   o.quiet = true;
+  o.engine_threads = engine_threads;
   EXPECT_EQ(run_simulation(c, o), 0);
   std::ifstream in(dir / "summary.json");
   nlohmann::json j = nlohmann::json::parse(in);
@@ -74,6 +77,17 @@ TEST(Run, SameSeedSameSummaryOtherSeedOther) {
   EXPECT_EQ(physics_only(a).dump(), physics_only(b).dump());
   EXPECT_EQ(a["events"]["collisions"], b["events"]["collisions"]);
   EXPECT_NE(a["temperature"]["mean"], c["temperature"]["mean"]);
+}
+
+// The engine's batch work on 1 or 2 threads: the same summary bit for bit (N = 1000 has 11
+// cells a side, so 2 threads really split the re-prediction after every kick).
+TEST(Run, SameSummaryForAnyEngineThreadCount) {
+  auto sets = kSmall;
+  sets[1] = "run.data_sets=3";
+  const nlohmann::json a = run_once(sets, "threads_1", 1);
+  const nlohmann::json b = run_once(sets, "threads_2", 2);
+  EXPECT_EQ(physics_only(a).dump(), physics_only(b).dump());
+  EXPECT_EQ(a["events"]["collisions"], b["events"]["collisions"]);
 }
 
 TEST(Run, ElasticUnforcedGasMatchesEnskog) {

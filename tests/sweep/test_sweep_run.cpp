@@ -1,5 +1,5 @@
-// Whole sweeps of the grangas binary: the table of a serial sweep and of one under
-// `mpirun -np 2` agree byte for byte; a failing point is recorded and the others finish; an
+// Whole sweeps of the grangas binary: the table of a serial sweep, of one with -j 2 and of
+// one under `mpirun -np 2` agree byte for byte; a failing point is recorded and the others finish; an
 // interrupted sweep continues without redoing finished points; bad input exits 2 and writes
 // nothing; --slurm prepares points that `grangas run` accepts; replicas pool their data sets
 // and give the same run on threads and on MPI ranks.
@@ -74,6 +74,12 @@ TEST_F(Sweep, SerialAndMpiGiveTheSameTable) {
     for (const char* f : {"config.toml", "summary.json", "results.h5", "run.log", "checkpoint.bin"})
       EXPECT_TRUE(fs::exists(serial / p / f)) << p << "/" << f;
   EXPECT_FALSE(h5_datasets(serial / "sweep.h5").empty());
+  // -j 2: two points at once in this process, the same table.
+  const fs::path jobs = dir_ / "jobs";
+  std::vector<std::string> j2 = sweep_args(jobs);
+  j2.insert(j2.end(), {"-j", "2"});
+  ASSERT_EQ(run(j2, dir_ / "jobs.log"), 0) << slurp(dir_ / "jobs.log");
+  EXPECT_EQ(slurp(jobs / "sweep.csv"), csv);
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
   const fs::path par = dir_ / "mpi";
   ASSERT_EQ(run(mpi(sweep_args(par), 2), dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
