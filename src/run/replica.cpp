@@ -68,7 +68,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   start.reset();
   if (resume) eng.restore_stats(st.stats);
   std::string().swap(st.engine_state);  // up to date only when a checkpoint is written
-  std::vector<Vec3>().swap(st.pos);  // the engine holds the state now; checkpoints refill these
+  std::vector<Vec3>().swap(st.pos);     // the engine holds the state now; checkpoints refill these
   std::vector<Vec3>().swap(st.vel);
   measure::Sampler sampler(job.config.measure, plan.box_length);
   if (resume) sampler.restore(st.sampler);
