@@ -142,8 +142,16 @@ int analyze_command(const AnalyzeArgs& args) {
   std::vector<H5mdReader> readers;
   std::size_t frames = 0;
   const double L = config.system.box_length;
+  // A truncated or damaged trajectory is bad input (exit 2, one line), not a failure.
+  auto damaged = [](const fs::path& traj, const std::exception& e) {
+    return InputError(fmt::format("trajectory '{}' cannot be read: {}", traj.string(), e.what()));
+  };
   for (const fs::path& traj : trajs) {
-    readers.emplace_back(traj);
+    try {
+      readers.emplace_back(traj);
+    } catch (const std::runtime_error& e) {
+      throw damaged(traj, e);
+    }
     const H5mdReader& r = readers.back();
     if (r.n_particles() != std::size_t(config.system.n_particles) ||
         (r.frames() > 0 && std::abs(r.box_length() - L) > 1e-9 * L)) {
@@ -159,9 +167,14 @@ int analyze_command(const AnalyzeArgs& args) {
   measure::Sampler sampler(config.measure, L);
   Progress bar("analyze", double(frames), config.output.progress_seconds, args.quiet);
   std::size_t done = 0;
-  for (const H5mdReader& r : readers) {
+  for (std::size_t t = 0; t < readers.size(); ++t) {
+    const H5mdReader& r = readers[t];
     for (std::size_t k = 0; k < r.frames(); ++k) {
-      sampler.add(r.read_engine_order(k));  // the run's summation order: its numbers exactly
+      try {
+        sampler.add(r.read_engine_order(k));  // the run's summation order: its numbers exactly
+      } catch (const std::runtime_error& e) {
+        throw damaged(trajs[t], e);
+      }
       ++done;
       bar.update(double(done), fmt::format("frame {}/{}", done, frames));
     }

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,6 +16,7 @@ namespace grangas {
 namespace {
 
 [[noreturn]] void fail(int err, const std::filesystem::path& path, std::string_view step) {
+  if (err == ENOSPC || err == EDQUOT) throw std::runtime_error(no_space_message(path));
   throw std::system_error(err, std::generic_category(),
                           fmt::format("cannot write '{}' ({})", path.string(), step));
 }
@@ -120,6 +122,23 @@ void fsync_path(const std::filesystem::path& p, bool directory) {
   const int err = errno;
   ::close(fd);
   if (rc != 0) throw std::system_error(err, std::generic_category(), "fsync " + p.string());
+}
+
+std::string no_space_message(const std::filesystem::path& file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path dir = fs::absolute(file, ec).parent_path();
+  // The mount point: the highest ancestor on the same device.
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) == 0) {
+    const dev_t dev = st.st_dev;
+    while (dir.has_parent_path() && dir.parent_path() != dir) {
+      struct stat up {};
+      if (::stat(dir.parent_path().c_str(), &up) != 0 || up.st_dev != dev) break;
+      dir = dir.parent_path();
+    }
+  }
+  return fmt::format("no space left on {} while writing {}", dir.string(), file.string());
 }
 
 }  // namespace grangas

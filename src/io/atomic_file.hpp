@@ -5,6 +5,7 @@
 #pragma once
 #include <filesystem>
 #include <functional>
+#include <string>
 #include <string_view>
 
 namespace grangas {
@@ -14,6 +15,7 @@ namespace grangas {
 // 0666 & ~umask permissions. On failure before the rename the temporary file is
 // removed, `path` is untouched, and std::system_error names `path` and the step
 // that failed. The directory must exist.
+// A full disk (ENOSPC, EDQUOT) is std::runtime_error(no_space_message(path)) instead.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
 // The same for a writer that creates the file by name itself (HDF5): `write(tmp)` fills the
@@ -26,6 +28,10 @@ void write_file_atomic_with(const std::filesystem::path& path,
 // For files written in place over a long time under a temporary name (trajectory .part files):
 // fsyncs `tmp`, renames it over `path` and fsyncs the directory. Throws std::system_error.
 void publish_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
+
+// "no space left on DEVICE while writing FILE", DEVICE the mount point holding `file`: the one
+// line a full disk ends a command with (exit 1; checkpoints are only ever replaced atomically).
+std::string no_space_message(const std::filesystem::path& file);
 
 // fsync a file (directory = false) or a directory, for writers that build a file under a
 // temporary name themselves (HDF5) and rename it; throws std::system_error naming `p`.

@@ -6,12 +6,54 @@
 
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
+
 namespace grangas::h5 {
+
+void quiet() {
+  thread_local const bool done = (H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr), true);
+  (void)done;
+}
+
 namespace {
 
-void check(int64_t id_or_status, const std::string& what) {
-  if (id_or_status < 0) throw std::runtime_error("HDF5: cannot " + what);
+// What HDF5's error stack says: a full disk (errno 28 in the POSIX driver's message) and the
+// file it names.
+struct StackInfo {
+  bool no_space = false;
+  std::string file;
+};
+
+herr_t read_entry(unsigned, const H5E_error2_t* e, void* data) {
+  auto& info = *static_cast<StackInfo*>(data);
+  const std::string d = e->desc ? e->desc : "";
+  if (d.find("errno = 28") != std::string::npos || d.find("No space left") != std::string::npos) {
+    info.no_space = true;
+    const std::size_t at = d.find("filename = '");
+    if (at != std::string::npos && info.file.empty())
+      info.file = d.substr(at + 12, d.find('\'', at + 12) - (at + 12));
+  }
+  return 0;
 }
+
+}  // namespace
+
+namespace {
+// The one-line message for a failed call, from HDF5's error stack (which it then clears).
+std::string failure_message(const std::string& what) {
+  StackInfo info;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, read_entry, &info);
+  H5Eclear2(H5E_DEFAULT);
+  if (info.no_space) return no_space_message(info.file.empty() ? what : info.file);
+  return "HDF5: cannot " + what;
+}
+}  // namespace
+
+void check(int64_t id_or_status, const std::string& what) {
+  if (id_or_status < 0) throw std::runtime_error(failure_message(what));
+}
+
+namespace {
 
 std::string join(const std::string& group, const std::string& name) {
   if (group.empty() || group == "/") return name;
@@ -64,6 +106,7 @@ void Handle::reset() {
 }
 
 File::File(const std::string& path) : path_(path) {
+  quiet();
   file_ =
       Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), Handle::Kind::File);
   check(file_.get(), "create " + path);
@@ -71,8 +114,14 @@ File::File(const std::string& path) : path_(path) {
 
 void File::close() {
   groups_.clear();
-  if (file_.get() >= 0) check(H5Fflush(file_.get(), H5F_SCOPE_GLOBAL), "flush " + path_);
-  file_.reset();
+  if (file_.get() < 0) return;
+  const int64_t id = file_.release();  // closed below whatever happens: never twice
+  // The stack is read before H5Fclose, which would clear it; the file is closed either way.
+  const std::string failed =
+      H5Fflush(id, H5F_SCOPE_GLOBAL) < 0 ? failure_message("write " + path_) : std::string();
+  const herr_t closed = H5Fclose(id);
+  if (!failed.empty()) throw std::runtime_error(failed);
+  check(closed, "close " + path_);
 }
 
 int64_t File::group(const std::string& path) {

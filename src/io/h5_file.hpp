@@ -12,6 +12,14 @@
 
 namespace grangas::h5 {
 
+// Turns off HDF5's automatic printing of its error stack (for the calling thread; HDF5 keeps
+// one per thread): every failure becomes one of our one-line errors instead. Called by every
+// entry point of this layer; cheap after the first call.
+void quiet();
+// Throws std::runtime_error("HDF5: cannot WHAT") if id_or_status < 0 — or, if HDF5's error
+// stack says the disk is full, the line of io/atomic_file's no_space_message for its file.
+void check(int64_t id_or_status, const std::string& what);
+
 // Owns one hid_t and closes it with the right H5*close.
 class Handle {
  public:
@@ -25,6 +33,11 @@ class Handle {
   Handle& operator=(const Handle&) = delete;
   int64_t get() const { return id_; }
   void reset();
+  int64_t release() {  // the id, no longer owned (the caller closes it)
+    const int64_t id = id_;
+    id_ = -1;
+    return id;
+  }
 
  private:
   int64_t id_ = -1;
@@ -35,7 +48,9 @@ class File {
  public:
   // Creates (truncates) `path`.
   explicit File(const std::string& path);
-  void close();  // flushes; further use throws
+  // Flushes and closes; the file is closed even if the flush throws (a file left open made
+  // HDF5's shutdown crash at exit). Further use throws.
+  void close();
 
   // "a/b/c": created with all parents if missing; "" or "/" is the root group.
   int64_t group(const std::string& path);

@@ -10,7 +10,7 @@
 namespace grangas::h5 {
 
 void ensure(int64_t id_or_status, const std::string& what) {
-  if (id_or_status < 0) throw std::runtime_error("HDF5: cannot " + what);
+  h5::check(id_or_status, what);  // one line; a full disk named as such
 }
 
 PropList::~PropList() {

@@ -101,6 +101,7 @@ struct H5mdWriter::Impl {
 
   // Opens the .part for appending and cuts every growing dataset to `keep` frames.
   void open(std::size_t keep) {
+    h5::quiet();
     file = Handle(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), Handle::Kind::File);
     ensure(file.get(), "open " + part.string() + " for appending");
     for (int k = 0; k < kNGrowing; ++k) {

@@ -55,6 +55,7 @@ H5mdReader::H5mdReader(const std::filesystem::path& path) : impl_(std::make_uniq
   Impl& m = *impl_;
   m.path = path.string();
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error("no file '" + m.path + "'");
+  h5::quiet();
   if (H5Fis_hdf5(m.path.c_str()) <= 0) m.fail("not an HDF5 file");
   m.file = Handle(H5Fopen(m.path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), Handle::Kind::File);
   if (m.file.get() < 0) m.fail("HDF5 cannot open it");

@@ -17,3 +17,7 @@ grangas_add_test(test_checkpoint_meaning SOURCES test_checkpoint_meaning.cpp LIB
 target_include_directories(test_checkpoint_meaning PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(test_checkpoint_meaning PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
 add_dependencies(test_checkpoint_meaning grangas)
+grangas_add_test(test_full_disk SOURCES test_full_disk.cpp LIBS grangas_run ${HDF5_C_LIBRARIES})
+target_include_directories(test_full_disk PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(test_full_disk PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
+add_dependencies(test_full_disk grangas)
