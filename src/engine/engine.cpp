@@ -105,6 +105,7 @@ void Engine::canonicalize() {
   events_ = 0;
   collisions_in_window_ = 0;
   collapse_t0_ = t_now_;
+  if (p_.tc_time > 0) last_collision_.assign(n_, -EventTree::kNever);
 }
 
 bool Engine::run_events(const Interrupt& interrupt) {
@@ -152,7 +153,18 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   if (gn < p_.guard_speed) {  // collapse guard: a vanishing normal speed collides elastically
     e = 1.0;
     ++stats_.guarded_collisions;
+  } else if (p_.tc_time > 0) {  // TC model: no dissipation within t_c of a previous contact
+    double& la = last_collision_[id_[i]];
+    double& lb = last_collision_[id_[j]];
+    if (t - la < p_.tc_time || t - lb < p_.tc_time) {
+      e = 1.0;
+      ++stats_.tc_elastic;
+    }
   }
+  if (p_.tc_time > 0) last_collision_[id_[i]] = last_collision_[id_[j]] = t;
+  int bin = kSpeedBins - 1;  // decades of g_n, scanned from the top (most collisions are near 1)
+  for (double edge = 10.0 * p_.speed_unit; bin > 0 && !(gn >= edge); edge *= 0.1) --bin;
+  ++stats_.approach_speed[size_t(bin)];
   if (gn > 0) {
     const double jn = 0.5 * (1.0 + e) * gn;  // impulse on b (reduced mass 1/2)
     a.v -= jn * n;
@@ -165,7 +177,7 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   ++stats_.collisions;
   ++ev_[i].stamp;
   ++ev_[j].stamp;
-  if (log_) log_->push_back({t, id_[i], id_[j]});
+  if (log_) log_->push_back({t, id_[i], id_[j], gn});
   // They separate after the collision, so neither can hit the other again until one of
   // them changes course: skip the pair (this also keeps e = 0 pairs from re-colliding).
   predict_cells(i, 0, 0, j);

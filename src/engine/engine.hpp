@@ -13,6 +13,7 @@
 // leaves the state untouched; save_state() serialises the whole unsynchronised state, and an
 // Engine built from those bytes continues bit for bit (engine_state.cpp).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -34,6 +35,11 @@ struct EngineParams {
   double box_length = 0;
   double restitution = 1;
   double guard_speed = 0;      // normal approach speeds below this collide elastically
+  // TC model (Luding & McNamara, Granular Matter 1, 113 (1998)): a collision is elastic when
+  // either sphere collided less than tc_time ago (0 = off); docs/collapse.md.
+  double tc_time = 0;
+  // Unit of the approach-speed histogram (EngineStats::approach_speed), sqrt(T) of the run.
+  double speed_unit = 1;
   double collapse_window = 0;  // collapse if 2^20 collisions advance time less than this
   // Wanted mean particles per cell (cells never below sigma); 0 = auto. Measured best at
   // nu = 21.4 %, N = 477,500 (docs/performance.md): 0.6 when global kicks re-predict everyone
@@ -50,9 +56,16 @@ struct EngineParams {
   std::optional<WhiteNoiseParams> forcing;
 };
 
+// Collisions per decade of the normal approach speed g_n / speed_unit: bin 0 below 1e-13
+// (and g_n <= 0), bin k in [1e(k-14), 1e(k-13)) for k = 1..14, bin 15 at 10 and above.
+inline constexpr int kSpeedBins = 16;
+inline constexpr int kSpeedBinOffset = 14;  // bin k starts at 10^(k - kSpeedBinOffset)
+
 // Cumulative counters since construction (the run driver takes differences).
 struct EngineStats {
   uint64_t collisions = 0, guarded_collisions = 0, cell_crossings = 0, stale_events = 0;
+  uint64_t tc_elastic = 0;  // collisions made elastic by the TC model
+  std::array<uint64_t, kSpeedBins> approach_speed{};
   uint64_t kicks = 0, kick_events = 0, rebuilds = 0;
   double injected_energy = 0, dissipated_energy = 0;
   double virial = 0;       // sum over collisions of sigma * |normal impulse| (pressure)
@@ -62,6 +75,7 @@ struct EngineStats {
 struct CollisionRecord {
   double time;
   uint32_t id_a, id_b;
+  double normal_speed = 0;  // g_n at contact (diagnostics; the reference test ignores it)
 };
 
 class Engine {
@@ -155,6 +169,7 @@ class Engine {
   bool in_segment_ = false;  // advance_to() was interrupted inside a segment towards target_
   double target_ = 0, segment_t0_ = 0;
   std::vector<CollisionRecord>* log_ = nullptr;
+  std::vector<double> last_collision_;  // TC model: time of each id's last collision
   // Neighbour stencils (predict.cpp): dx, dy, dz of the 27 cells in scan order, of the 9
   // cells gained by a crossing along each axis and direction ([axis][dir > 0]), and their
   // linear offsets for interior cells.

@@ -20,20 +20,26 @@ namespace grangas {
 namespace {
 
 constexpr uint32_t kMagic = 0x474E4553;  // "SENG"
-constexpr uint32_t kVersion = 1;
+// Version 2 adds the TC counter, the approach-speed histogram and the TC model's memory.
+constexpr uint32_t kVersion = 2;
 
 void put_stats(codec::Writer& w, const EngineStats& s) {
   for (uint64_t v : {s.collisions, s.guarded_collisions, s.cell_crossings, s.stale_events, s.kicks,
-                     s.kick_events, s.rebuilds})
+                     s.kick_events, s.rebuilds, s.tc_elastic})
     w.u64(v);
+  for (uint64_t v : s.approach_speed) w.u64(v);
   for (double v : {s.injected_energy, s.dissipated_energy, s.virial, s.ke_integral}) w.f64(v);
 }
 
-EngineStats get_stats(codec::Reader& r) {
+EngineStats get_stats(codec::Reader& r, uint32_t version) {
   EngineStats s;
   for (uint64_t* v : {&s.collisions, &s.guarded_collisions, &s.cell_crossings, &s.stale_events,
                       &s.kicks, &s.kick_events, &s.rebuilds})
     *v = r.u64("engine counters");
+  if (version >= 2) {
+    s.tc_elastic = r.u64("engine counters");
+    for (uint64_t& v : s.approach_speed) v = r.u64("engine counters");
+  }
   for (double* v : {&s.injected_energy, &s.dissipated_energy, &s.virial, &s.ke_integral})
     *v = r.f64("engine counters");
   return s;
@@ -58,6 +64,7 @@ std::string Engine::save_state() const {
   w.u32(rebuilds_since_reorder_);
   w.boolean(in_segment_);
   put_stats(w, stats_);
+  w.f64s(last_collision_);
   for (uint32_t k = 0; k < n_; ++k) {
     const Particle& a = part_[k];
     for (int d = 0; d < 3; ++d) w.f64(a.r[d]);
@@ -83,7 +90,9 @@ std::string Engine::save_state() const {
 Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.restitution) {
   codec::Reader r(state);
   try {
-    if (r.u32("magic") != kMagic || r.u32("version") != kVersion) bad("not an engine state");
+    if (r.u32("magic") != kMagic) bad("not an engine state");
+    const uint32_t version = r.u32("version");
+    if (version < 1 || version > kVersion) bad("not an engine state");
     n_ = r.u32("particle count");
     // Bound N by the bytes present before allocating anything (each particle is > 100 bytes).
     if (n_ < 2 || n_ > r.left() / 100) bad("particle count out of range");
@@ -96,7 +105,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     for (uint64_t* v : {&kick_step_, &events_, &collisions_in_window_}) *v = r.u64("counters");
     rebuilds_since_reorder_ = r.u32("counters");
     in_segment_ = r.boolean("segment flag");
-    stats_ = get_stats(r);
+    stats_ = get_stats(r, version);
+    if (version >= 2) last_collision_ = r.f64s("TC memory", n_);
+    if (p_.tc_time > 0 && last_collision_.size() != n_) last_collision_.assign(n_, -EventTree::kNever);
     if (!std::isfinite(t_now_) || !std::isfinite(ke_) || !std::isfinite(strength) || strength < 0)
       bad("times or energies not finite");
     if (forcing_ && next_kick_ != double(kick_step_ + 1) * forcing_->interval())

@@ -50,6 +50,8 @@ struct RunConfig {
 struct EngineConfig {
   double collapse_guard = 1e-8;  // normal speeds below this (units of sqrt(T)) collide elastically
   bool check_overlaps = false;   // all-pairs overlap check at every data set (O(N^2), for tests)
+  std::string collapse_model = "guard";  // "guard" | "tc" (TC model, docs/collapse.md)
+  double tc_time = 1e-3;  // TC model contact duration t_c, in mean collision times
   bool operator==(const EngineConfig&) const = default;
 };
 

@@ -154,6 +154,11 @@ inline const Key<EngineConfig> kEngineKeys[] = {
    "units of sqrt(T)"},
   {"check_overlaps", &EngineConfig::check_overlaps, "true or false", any(),
    "O(N^2) check per data set"},
+  {"collapse_model", &EngineConfig::collapse_model, "one of: guard, tc", one_of("guard, tc"),
+   "guard | tc (docs/collapse.md)"},
+  // t_c must stay far below the mean free time, or the gas stops dissipating.
+  {"tc_time", &EngineConfig::tc_time, "a number in [1e-9, 0.1] (mean collision times)",
+   closed(1e-9, 0.1), "TC contact time, mean collision times"},
 };
 
 using measure::MeasureParams;

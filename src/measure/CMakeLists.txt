@@ -16,9 +16,10 @@ add_library(grangas_measure
   sampler_summary.cpp
   sampler_results.cpp
   sampler_state.cpp
+  blocking.cpp
 )
 target_link_libraries(grangas_measure
   PUBLIC grangas_core nlohmann_json::nlohmann_json
-  PRIVATE ${GRANGAS_FFTW3_THREADS} PkgConfig::FFTW3 Threads::Threads
+  PRIVATE fmt::fmt ${GRANGAS_FFTW3_THREADS} PkgConfig::FFTW3 Threads::Threads
 )
 target_include_directories(grangas_measure PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "measure/blocking.hpp"
 #include "measure/sampler.hpp"
 
 namespace grangas::measure {
@@ -11,9 +12,12 @@ nlohmann::json num(double x) {
   return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
 }
 
+// mean, std over data sets and the blocking standard error of entry i (measure/blocking.hpp).
 nlohmann::json mean_std(const CurveStats& s, std::size_t i) {
   if (i >= s.size()) return {{"mean", nullptr}, {"std", nullptr}};
-  return {{"mean", num(s.mean()[i])}, {"std", num(s.std()[i])}};
+  std::vector<double> x;
+  for (const auto& row : s.per_set()) x.push_back(i < row.size() ? row[i] : NAN);
+  return blocking_json(blocking(x));
 }
 
 // {"a1": {mean, std}, ..., "aK": {...}}

@@ -26,16 +26,22 @@ constexpr uint64_t kMaxText = 1 << 20, kMaxParticles = 100'000'000, kMaxSets = 1
 
 void put_stats(Writer& w, const EngineStats& s) {
   for (uint64_t v : {s.collisions, s.guarded_collisions, s.cell_crossings, s.stale_events, s.kicks,
-                     s.kick_events, s.rebuilds})
+                     s.kick_events, s.rebuilds, s.tc_elastic})
     w.u64(v);
+  for (uint64_t v : s.approach_speed) w.u64(v);
   for (double v : {s.injected_energy, s.dissipated_energy, s.virial, s.ke_integral}) w.f64(v);
 }
 
-EngineStats get_stats(Reader& r) {
+// Version 3 added tc_elastic and the approach-speed histogram.
+EngineStats get_stats(Reader& r, uint32_t version) {
   EngineStats s;
   for (uint64_t* v : {&s.collisions, &s.guarded_collisions, &s.cell_crossings, &s.stale_events,
                       &s.kicks, &s.kick_events, &s.rebuilds})
     *v = r.u64("engine counters");
+  if (version >= 3) {
+    s.tc_elastic = r.u64("engine counters");
+    for (uint64_t& v : s.approach_speed) v = r.u64("engine counters");
+  }
   for (double* v : {&s.injected_energy, &s.dissipated_energy, &s.virial, &s.ke_integral})
     *v = r.f64("engine counters");
   return s;
@@ -69,25 +75,32 @@ EquilibrationState get_eq(Reader& r, uint32_t version) {
     e.in_stage = r.boolean("equilibration");
     e.first_half_done = r.boolean("equilibration");
     e.stage_t0 = r.f64("equilibration");
-    e.a = get_stats(r);
-    e.b = get_stats(r);
+    e.a = get_stats(r, version);
+    e.b = get_stats(r, version);
   }
   if (e.result.stages < 0 || e.result.stages > 100)
     throw codec::DecodeError("equilibration: stage count out of range");
   return e;
 }
 
-constexpr int kThermoFields = 7;
+constexpr int kThermoFields = 11 + kSpeedBins;
 void put_thermo(Writer& w, const Thermo& t) {
   for (double v : {t.temperature, t.mean_temperature, t.collision_frequency, t.pressure,
-                   t.injected_rate, t.dissipated_rate, t.momentum})
+                   t.injected_rate, t.dissipated_rate, t.momentum, t.time,
+                   t.collision_frequency_fast, t.guarded_fraction, t.tc_fraction})
     w.f64(v);
+  for (double v : t.approach_speed) w.f64(v);
 }
-Thermo get_thermo(Reader& r) {
+// Version 3 added the set time, the fast collision frequency and the collapse counters.
+Thermo get_thermo(Reader& r, uint32_t version) {
   Thermo t;
   for (double* v : {&t.temperature, &t.mean_temperature, &t.collision_frequency, &t.pressure,
                     &t.injected_rate, &t.dissipated_rate, &t.momentum})
     *v = r.f64("data-set records");
+  if (version < 3) return t;
+  for (double* v : {&t.time, &t.collision_frequency_fast, &t.guarded_fraction, &t.tc_fraction})
+    *v = r.f64("data-set records");
+  for (double& v : t.approach_speed) v = r.f64("data-set records");
   return t;
 }
 
@@ -152,20 +165,20 @@ ReplicaState parse_payload(std::string_view bytes, uint32_t version) {
   s.phase = static_cast<ReplicaPhase>(phase);
   s.eq = get_eq(r, version);
   s.t_start = r.f64("start time");
-  s.start = get_stats(r);
+  s.start = get_stats(r, version);
   s.time = r.f64("time");
   s.kick_step = r.u64("kick step");
   s.strength = r.f64("noise strength");
-  s.stats = get_stats(r);
+  s.stats = get_stats(r, version);
   s.pos = get_vecs(r, "positions");
   s.vel = get_vecs(r, "velocities");
   if (version >= 2) {
     s.engine_state = r.str("engine state", r.left());
     s.in_set = r.boolean("data set under way");
-    s.set_start = get_stats(r);
+    s.set_start = get_stats(r, version);
   }
-  s.sets.resize(r.count("data-set records", 8 * kThermoFields, kMaxSets));
-  for (Thermo& t : s.sets) t = get_thermo(r);
+  s.sets.resize(r.count("data-set records", 8 * (version >= 3 ? kThermoFields : 7), kMaxSets));
+  for (Thermo& t : s.sets) t = get_thermo(r, version);
   s.sampler.curves.resize(r.count("sampler curves", 8, 64));
   for (auto& curve : s.sampler.curves) {
     curve.resize(r.count("sampler rows", 8, kMaxSets));

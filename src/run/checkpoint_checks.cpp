@@ -119,7 +119,9 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
     refuse("kicks without forcing");
   }
   if (s.phase != ReplicaPhase::Equilibrating &&
-      !(s.time <= s.t_start + double(sets) * plan.data_set_interval * (1 + 1e-12)))
+      // Data sets sit up to one kick interval past k dt (off the kick phase, replica.cpp).
+      !(s.time <= (s.t_start + double(sets) * plan.data_set_interval +
+                   (plan.forced ? plan.kick_interval : 0.0)) * (1 + 1e-12)))
     refuse(fmt::format("t = {} beyond the last data set", s.time));
   if (!stats_ok(s.stats) || !stats_ok(s.start) || !not_before(s.stats, s.start) ||
       (s.in_set && !(stats_ok(s.set_start) && not_before(s.stats, s.set_start))))

@@ -78,6 +78,8 @@ EngineParams engine_params(const RunPlan& plan, const Config& c) {
   e.box_length = plan.box_length;
   e.restitution = plan.restitution;
   e.guard_speed = c.engine.collapse_guard * std::sqrt(plan.temperature);
+  e.speed_unit = std::sqrt(plan.temperature);
+  if (c.engine.collapse_model == "tc") e.tc_time = c.engine.tc_time * plan.collision_time;
   // 2^20 collisions normally span ~2^21 tau / N (N/2 per tau), more than 2^20 tau / (5 N); a
   // millionth of that is collapse. Kicks do not count (engine.cpp).
   e.collapse_window = 1e-6 * 1048576.0 * plan.collision_time / (5.0 * plan.n);

@@ -7,8 +7,10 @@
 
 #include "io/atomic_file.hpp"
 #include "io/results_h5.hpp"
+#include "measure/blocking.hpp"
 #include "measure/sampler.hpp"
 #include "run/summary.hpp"
+#include "run/thermo_results.hpp"
 
 namespace grangas {
 
@@ -17,6 +19,8 @@ namespace {
 EngineStats add(EngineStats a, const EngineStats& b) {
   a.collisions += b.collisions;
   a.guarded_collisions += b.guarded_collisions;
+  a.tc_elastic += b.tc_elastic;
+  for (int k = 0; k < kSpeedBins; ++k) a.approach_speed[k] += b.approach_speed[k];
   a.cell_crossings += b.cell_crossings;
   a.stale_events += b.stale_events;
   a.kicks += b.kicks;
@@ -110,7 +114,13 @@ PoolOutcome pool_replicas(const Config& config, const RunPlan& plan,
     const nlohmann::json measured_json = sampler.summary_json();
     for (const auto& [key, value] : measured_json.items())
       if (!summary.contains(key)) summary[key] = value;
-    write_results_h5((dir / "results.h5").string(), sampler, config_text, run_scalars(summary));
+  }
+  for (const std::string& w : measure::blocking_warnings(summary)) summary["warnings"].push_back(w);
+  for (const auto& w : summary["warnings"]) log(w.get<std::string>());
+  if (sampler.data_sets() > 0) {
+    measure::ResultSet rs = sampler.results();
+    add_thermo_results(rs, sets);
+    write_results_h5((dir / "results.h5").string(), rs, config_text, run_scalars(summary));
   }
   write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
   log(fmt::format("wrote {}", (dir / "summary.json").string()));

@@ -41,6 +41,17 @@ ReplicaState fresh_state(const ReplicaJob& job) {
 
 }  // namespace
 
+double data_set_time(const RunPlan& plan, uint64_t seed, double t_start, uint64_t k) {
+  // Absolute target times (no accumulated round-off). Kick events come every plan.kick_interval
+  // at fixed times; a data set taken at a fixed phase of that cycle is biased (just before a
+  // kick T is lowest and a2 highest), so set k is shifted by u_k in [0, 1) kick intervals,
+  // u_k keyed by k alone: resumed and extended runs draw the same shifts (docs/measurements.md).
+  const double base = t_start + double(k + 1) * plan.data_set_interval;
+  if (!plan.forced) return base;
+  RandomStream rs(seed, Stream::SamplePhase, k, 0);
+  return base + rs.uniform() * plan.kick_interval;
+}
+
 fs::path replica_dir(const fs::path& run_dir, uint32_t replica, uint32_t replicas) {
   return replicas <= 1 ? run_dir : run_dir / fmt::format("replica-{}", replica);
 }
@@ -143,10 +154,11 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
         st.set_start = eng.stats();
       }
       const EngineStats a = st.set_start;
-      // Absolute target times (no accumulated round-off): set k ends at t_start + (k+1) dt.
-      const double t_begin = st.t_start + double(k) * plan.data_set_interval;
-      if (!eng.advance_to(st.t_start + double(k + 1) * plan.data_set_interval, interrupt)) {
-        const double part = std::clamp((eng.time() - t_begin) / plan.data_set_interval, 0.0, 1.0);
+      // Set k runs from set k - 1's time (or t_start) to its own, both pure functions of k.
+      const double t0 = k == 0 ? st.t_start : data_set_time(plan, st.seed, st.t_start, k - 1);
+      const double t1 = data_set_time(plan, st.seed, st.t_start, k);
+      if (!eng.advance_to(t1, interrupt)) {
+        const double part = std::clamp((eng.time() - t0) / (t1 - t0), 0.0, 1.0);
         if (woken(1.0 + k + part, fmt::format("data set {} of {}", k + 1, st.data_sets))) return st;
         continue;
       }
@@ -154,8 +166,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
       const Snapshot snap = eng.snapshot();
       if (job.config.engine.check_overlaps && eng.min_pair_distance_all_pairs() < 1.0 - 1e-9)
         throw std::runtime_error(fmt::format("overlap found at data set {}", k));
-      st.sets.push_back(
-          thermo_between(a, eng.stats(), plan.data_set_interval, plan.n, snap, eng.momentum()));
+      st.sets.push_back(thermo_between(a, eng.stats(), t1 - t0, plan.n, snap, eng.momentum()));
       sampler.add(snap);
       trajectory.append(snap, int64_t(k));
       job.progress((2.0 + k) / units, fmt::format("T = {:.4f}", st.sets.back().temperature));

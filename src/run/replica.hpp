@@ -21,6 +21,9 @@ namespace grangas {
 
 uint64_t replica_seed(uint64_t run_seed, uint32_t replica, uint32_t replicas);
 uint32_t replica_data_sets(uint32_t data_sets, uint32_t replica, uint32_t replicas);
+// Time of data set k (0-based) of a replica whose measurement starts at t_start: k + 1 data-set
+// intervals on, plus a uniform shift of up to one kick interval (off the kick phase).
+double data_set_time(const RunPlan& plan, uint64_t seed, double t_start, uint64_t k);
 // Where replica k keeps its checkpoints and log: the run directory itself when R = 1,
 // else DIR/replica-k.
 std::filesystem::path replica_dir(const std::filesystem::path& run_dir, uint32_t replica,

@@ -1,8 +1,10 @@
 #include "run/summary.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
+#include "measure/blocking.hpp"
 #include "theory/enskog.hpp"
 #include "theory/report.hpp"
 
@@ -10,18 +12,20 @@ namespace grangas {
 
 namespace {
 template <class F>
-MeanStd over_sets(const std::vector<Thermo>& sets, F field) {
+measure::Blocking over_sets(const std::vector<Thermo>& sets, F field) {
   std::vector<double> x;
   for (const Thermo& t : sets) x.push_back(field(t));
-  return mean_std(x);
+  return measure::blocking(x);
 }
-nlohmann::json ms(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
 }  // namespace
 
 nlohmann::json make_summary(const SummaryInputs& in) {
   const RunPlan& p = in.plan;
   const auto& s = in.sets;
   nlohmann::json j;
+  std::vector<std::string> warnings;
+  // mean, std over data sets, blocking standard error (warnings: add_blocking_warnings).
+  auto entry = [](const std::string&, const measure::Blocking& b) { return measure::blocking_json(b); };
   j["n_particles"] = p.n;
   j["box_length"] = p.box_length;
   j["volume_fraction"] = p.volume_fraction;
@@ -31,17 +35,26 @@ nlohmann::json make_summary(const SummaryInputs& in) {
   j["samples"] = s.size();
   j["status"] = in.failure.empty() ? "ok" : "failed";
   if (!in.failure.empty()) j["error"] = in.failure;
-  const MeanStd temp = over_sets(s, [](const Thermo& t) { return t.temperature; });
-  const MeanStd tavg = over_sets(s, [](const Thermo& t) { return t.mean_temperature; });
-  j["temperature"] = ms(temp);
+  // The steady temperature is the time average over each interval (the KE integral), not a
+  // value at one instant of the kick cycle (docs/measurements.md); "snapshot" is Eq. 6 at
+  // the data-set instants, the temperature that scales the velocities of f(c) and the a_k.
+  const measure::Blocking tavg = over_sets(s, [](const Thermo& t) { return t.mean_temperature; });
+  j["temperature"] = entry("temperature", tavg);
   j["temperature"]["target"] = p.temperature;
   j["temperature"]["time_average"] = tavg.mean;
+  j["temperature"]["snapshot"] =
+      entry("temperature.snapshot", over_sets(s, [](const Thermo& t) { return t.temperature; }));
   const double t_ref = s.empty() ? p.temperature : tavg.mean;
   const double nu = p.volume_fraction, e = p.restitution;
   const double a2 = p.restitution < 1 ? p.a2_hs : 0.0;
-  j["collision_frequency"] = ms(over_sets(s, [](const Thermo& t) { return t.collision_frequency; }));
+  j["collision_frequency"] =
+      entry("collision_frequency", over_sets(s, [](const Thermo& t) { return t.collision_frequency; }));
   j["collision_frequency"]["enskog"] = theory::collision_frequency(nu, t_ref, a2);
-  j["pressure"] = ms(over_sets(s, [](const Thermo& t) { return t.pressure; }));
+  // Above the stated normal speed only: blind to near-collapse recollisions (docs/collapse.md).
+  j["collision_frequency"]["fast"] = entry(
+      "collision_frequency.fast", over_sets(s, [](const Thermo& t) { return t.collision_frequency_fast; }));
+  j["collision_frequency"]["fast"]["speed_cut"] = kFastSpeed;
+  j["pressure"] = entry("pressure", over_sets(s, [](const Thermo& t) { return t.pressure; }));
   j["pressure"]["enskog"] = theory::compressibility_factor(e, nu);
   double pmax = 0;
   for (const Thermo& t : s) pmax = std::max(pmax, t.momentum);
@@ -59,10 +72,26 @@ nlohmann::json make_summary(const SummaryInputs& in) {
                  {"kick_events", b.kick_events - a.kick_events},
                  {"cell_crossings", b.cell_crossings - a.cell_crossings},
                  {"stale_events", b.stale_events - a.stale_events},
-                 {"guarded_collisions", b.guarded_collisions},
+                 {"guarded_collisions", b.guarded_collisions - a.guarded_collisions},
                  {"wall_seconds", in.wall_seconds},
                  {"events_per_second", events / std::max(in.wall_seconds, 1e-9)},
                  {"collisions_per_second", (b.collisions - a.collisions) / std::max(in.wall_seconds, 1e-9)}};
+  const uint64_t coll = b.collisions - a.collisions;
+  const double guarded = coll ? double(b.guarded_collisions - a.guarded_collisions) / coll : 0.0;
+  nlohmann::json hist = nlohmann::json::array();
+  for (int k = 0; k < kSpeedBins; ++k) hist.push_back(b.approach_speed[k] - a.approach_speed[k]);
+  j["collapse"] = {{"model", in.config.engine.collapse_model},
+                   {"guarded_fraction", guarded},
+                   {"tc_fraction", coll ? double(b.tc_elastic - a.tc_elastic) / coll : 0.0},
+                   {"approach_speed_counts", hist},
+                   {"approach_speed_edges", "bin 0: g_n < 1e-13 sqrt(T); bin k: [1e(k-14), 1e(k-13)) sqrt(T); bin 15: >= 10 sqrt(T)"}};
+  if (in.config.engine.collapse_model == "tc") j["collapse"]["tc_time"] = in.config.engine.tc_time;
+  // A guarded collision is elastic by fiat: above 1 % they change the physics.
+  if (guarded > 0.01)
+    warnings.push_back(fmt::format(
+        "warning: {:.2f} % of the collisions were guarded (made elastic below engine.collapse_guard); "
+        "the gas is near inelastic collapse (docs/collapse.md)",
+        100 * guarded));
   j["equilibration"] = {{"stages", in.eq.stages},      {"steady", in.eq.steady},
                         {"drift", in.eq.drift},        {"drift_allowed", in.eq.drift_allowed},
                         {"temperature", in.eq.temperature}};
@@ -74,6 +103,7 @@ nlohmann::json make_summary(const SummaryInputs& in) {
                {"measured", in.measured_time}};
   j["theory"] = theory::theory_json(e, nu, t_ref, std::nullopt);
   if (!p.note.empty()) j["note"] = p.note;
+  j["warnings"] = warnings;
   return j;
 }
 
@@ -89,26 +119,36 @@ nlohmann::json run_scalars(const nlohmann::json& summary) {
 }
 
 std::string summary_text(const nlohmann::json& j) {
-  auto num = [&](const char* a, const char* b) { return j.at(a).at(b).get<double>(); };
+  // mean +- standard error (blocking), then the spread over data sets (std), as the paper.
+  auto val = [](const nlohmann::json& e, const char* k) {
+    return e.contains(k) && e[k].is_number() ? e[k].get<double>() : std::nan("");
+  };
+  auto line = [&](const char* label, const nlohmann::json& e, const std::string& extra) {
+    return fmt::format("  {:<20} {:.5f} +- {:.5f} (se; std {:.5f}){}\n", label, val(e, "mean"),
+                       val(e, "se"), val(e, "std"), extra);
+  };
   std::string out = fmt::format(
       "N = {}, nu = {:.4f}, e = {}, F = {:.5g}, {} data sets\n", j["n_particles"].get<int64_t>(),
       j["volume_fraction"].get<double>(), j["restitution"].get<double>(),
       j["noise_strength"].get<double>(), j["samples"].get<int64_t>());
-  out += fmt::format("  temperature          {:.5f} +- {:.5f} (target {:.4g})\n",
-                     num("temperature", "mean"), num("temperature", "std"), num("temperature", "target"));
-  out += fmt::format("  collision frequency  {:.5f} +- {:.5f} (Enskog {:.5f})\n",
-                     num("collision_frequency", "mean"), num("collision_frequency", "std"),
-                     num("collision_frequency", "enskog"));
-  out += fmt::format("  p / (n T)            {:.5f} +- {:.5f} (Enskog {:.5f})\n",
-                     num("pressure", "mean"), num("pressure", "std"), num("pressure", "enskog"));
+  out += line("temperature", j["temperature"],
+              fmt::format(" target {:.4g}", val(j["temperature"], "target")));
+  out += line("collision frequency", j["collision_frequency"],
+              fmt::format(" Enskog {:.5f}", val(j["collision_frequency"], "enskog")));
+  if (j["collision_frequency"].contains("fast"))
+    out += line("  with g_n > 1e-3", j["collision_frequency"]["fast"], "");
+  out += line("p / (n T)", j["pressure"], fmt::format(" Enskog {:.5f}", val(j["pressure"], "enskog")));
   if (j.contains("sonine") && j["sonine"].contains("a2"))
-    out += fmt::format("  a2 (Eq. 20)          {:.5f} +- {:.5f} (van Noije-Ernst {:.5f}, MM {:.5f})\n",
-                       j["sonine"]["a2"]["mean"].get<double>(), j["sonine"]["a2"]["std"].get<double>(),
-                       j["theory"]["a2_hs"].get<double>(),
-                       j["theory"]["a2_mm"].get<double>());
+    out += line("a2 (Eq. 20)", j["sonine"]["a2"],
+                fmt::format(" van Noije-Ernst {:.5f}, MM {:.5f}", j["theory"]["a2_hs"].get<double>(),
+                            j["theory"]["a2_mm"].get<double>()));
+  if (j.contains("collapse"))
+    out += fmt::format("  guarded collisions   {:.3g} %\n", 100 * val(j["collapse"], "guarded_fraction"));
   out += fmt::format("  events               {} collisions, {} kicks, {:.3g} events/s, {:.1f} s\n",
                      j["events"]["collisions"].get<uint64_t>(), j["events"]["kicks"].get<uint64_t>(),
-                     num("events", "events_per_second"), num("events", "wall_seconds"));
+                     val(j["events"], "events_per_second"), val(j["events"], "wall_seconds"));
+  if (j.contains("warnings"))
+    for (const auto& w : j["warnings"]) out += "  " + w.get<std::string>() + "\n";
   return out;
 }
 

@@ -1,6 +1,7 @@
 // run/thermo.hpp — what one data-set interval measures from the engine's counters:
 // temperature (Eq. 6), collision frequency, pressure (collisional virial), power balance.
 #pragma once
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -17,7 +18,17 @@ struct Thermo {
   double pressure = 0;             // Z = p / (n T), T the interval average
   double injected_rate = 0, dissipated_rate = 0;  // energy per particle per unit time
   double momentum = 0;             // |total momentum| at the data-set time
+  double time = 0;                 // the data-set time (off the kick phase, docs/measurements.md)
+  // Collisions with g_n >= kFastSpeed sqrt(T) only: the frequency that does not count the
+  // near-collapse recollisions that transfer almost nothing (docs/collapse.md).
+  double collision_frequency_fast = 0;
+  double guarded_fraction = 0, tc_fraction = 0;  // of the interval's collisions
+  std::array<double, kSpeedBins> approach_speed{};  // the interval's collisions per decade of g_n
 };
+
+// The stated cut of collision_frequency_fast: 1e-3 sqrt(T) (a decade edge of the histogram).
+inline constexpr double kFastSpeed = 1e-3;
+inline constexpr int kFastSpeedBin = kSpeedBinOffset - 3;  // first bin at or above kFastSpeed
 
 // Eq. 6: T = <|v - <v>|^2> / 3.
 inline double temperature_of(const std::vector<Vec3>& vel) {
@@ -41,6 +52,16 @@ inline Thermo thermo_between(const EngineStats& a, const EngineStats& b, double 
   t.injected_rate = (b.injected_energy - a.injected_energy) / (n * dt);
   t.dissipated_rate = (b.dissipated_energy - a.dissipated_energy) / (n * dt);
   t.momentum = norm(momentum);
+  t.time = snap.time;
+  const uint64_t coll = b.collisions - a.collisions;
+  uint64_t fast = 0;
+  for (int k = 0; k < kSpeedBins; ++k) {
+    t.approach_speed[k] = double(b.approach_speed[k] - a.approach_speed[k]);
+    if (k >= kFastSpeedBin) fast += b.approach_speed[k] - a.approach_speed[k];
+  }
+  t.collision_frequency_fast = 2.0 * double(fast) / (n * dt);
+  t.guarded_fraction = coll ? double(b.guarded_collisions - a.guarded_collisions) / coll : 0.0;
+  t.tc_fraction = coll ? double(b.tc_elastic - a.tc_elastic) / coll : 0.0;
   return t;
 }
 

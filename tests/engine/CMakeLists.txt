@@ -1,3 +1,4 @@
 grangas_add_test(test_engine
   SOURCES reference_engine.cpp test_reference.cpp test_physics.cpp test_engine_state.cpp
-  LIBS grangas_engine)
+          test_collapse.cpp
+  LIBS grangas_engine grangas_theory)

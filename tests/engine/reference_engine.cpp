@@ -7,8 +7,9 @@ namespace grangas::testing {
 
 ReferenceEngine::ReferenceEngine(double box, double restitution, double guard_speed,
                                  std::vector<Vec3> pos, std::vector<Vec3> vel,
-                                 std::optional<WhiteNoiseParams> forcing)
-    : l_(box), e_(restitution), guard_(guard_speed), r_(std::move(pos)), v_(std::move(vel)) {
+                                 std::optional<WhiteNoiseParams> forcing, double tc_time)
+    : l_(box), e_(restitution), guard_(guard_speed), tc_(tc_time), r_(std::move(pos)),
+      v_(std::move(vel)) {
   if (forcing) noise_.emplace(*forcing, uint32_t(r_.size()));
 }
 
@@ -18,11 +19,14 @@ Vec3 ReferenceEngine::separation(int i, int j) const {
   return d;
 }
 
-// Smallest positive root of |d + u t| = 1 (textbook form).
+// Smallest positive root of |d + u t| = 1 (textbook form). A pair overlapping by round-off
+// (c <= 0) collides now only if its path would deepen the overlap by more than it already
+// is, b^2 / uu > -c; otherwise it grazes apart (the fast engine's rule, engine/pair_time.hpp).
 double ReferenceEngine::collision_time(int i, int j) const {
   const Vec3 d = separation(i, j), u = v_[j] - v_[i];
   const double b = dot(d, u), uu = dot(u, u), c = dot(d, d) - 1.0;
   if (b >= 0) return std::numeric_limits<double>::infinity();
+  if (c <= 0) return b * b > -c * uu ? 0.0 : std::numeric_limits<double>::infinity();
   const double disc = b * b - uu * c;
   if (disc < 0) return std::numeric_limits<double>::infinity();
   return std::max(0.0, (-b - std::sqrt(disc)) / uu);
@@ -40,7 +44,10 @@ void ReferenceEngine::collide(int i, int j) {
   const Vec3 d = separation(i, j);
   const Vec3 n = (1.0 / norm(d)) * d;
   const double g = dot(v_[i] - v_[j], n);
-  const double e = g < guard_ ? 1.0 : e_;
+  double e = g < guard_ ? 1.0 : e_;
+  // TC model: elastic if either sphere collided less than tc ago (memory kept per call).
+  if (g >= guard_ && tc_ > 0 && (t_ - last_[i] < tc_ || t_ - last_[j] < tc_)) e = 1.0;
+  if (tc_ > 0) last_[i] = last_[j] = t_;
   if (g > 0) {
     v_[i] -= (0.5 * (1 + e) * g) * n;
     v_[j] += (0.5 * (1 + e) * g) * n;
@@ -69,6 +76,7 @@ void ReferenceEngine::advance_to(double t_end) {
   // two changes course (the same rule as the fast engine).
   int last_i = -1, last_j = -1;
   const int n = int(r_.size());
+  last_.assign(r_.size(), -std::numeric_limits<double>::infinity());
   for (;;) {
     double best = std::numeric_limits<double>::infinity();
     int bi = -1, bj = -1;

@@ -14,7 +14,8 @@ namespace grangas::testing {
 class ReferenceEngine {
  public:
   ReferenceEngine(double box, double restitution, double guard_speed, std::vector<Vec3> pos,
-                  std::vector<Vec3> vel, std::optional<WhiteNoiseParams> forcing);
+                  std::vector<Vec3> vel, std::optional<WhiteNoiseParams> forcing,
+                  double tc_time = 0);
   void advance_to(double t);
   const std::vector<Vec3>& positions() const { return r_; }  // by id, wrapped into [0, L)
   const std::vector<Vec3>& velocities() const { return v_; }
@@ -27,8 +28,9 @@ class ReferenceEngine {
   void collide(int i, int j);
   void kick();
 
-  double l_, e_, guard_, t_ = 0;
+  double l_, e_, guard_, tc_, t_ = 0;
   std::vector<Vec3> r_, v_;
+  std::vector<double> last_;  // TC model: time of each sphere's last collision
   std::optional<WhiteNoise> noise_;
   uint64_t step_ = 0;
   std::vector<CollisionRecord> log_;

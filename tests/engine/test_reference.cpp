@@ -15,6 +15,7 @@ struct Case {
   uint32_t n;
   double nu, e, t_end;
   int kicked;  // 0 = no forcing
+  double tc = 0;  // TC model contact time (0 = off)
 };
 
 // Round-off (1e-16) grows by chaos at a few e-folds per collision time; over the short runs
@@ -34,13 +35,15 @@ void compare(const Case& c) {
   p.collapse_window = 0;
   p.forcing = forcing;
   p.reorder_every = 3;
+  p.tc_time = c.tc;
   Engine fast(p, pos, vel);
   std::vector<CollisionRecord> log;
   fast.set_collision_log(&log);
   // Several calls, so the synchronise/reorder/rebuild path is exercised too.
   for (int k = 1; k <= 4; ++k) fast.advance_to(c.t_end * k / 4);
-  testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing);
-  ref.advance_to(c.t_end);
+  testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing, c.tc);
+  // The same boundaries: the TC memory starts afresh at each advance_to in both engines.
+  for (int k = 1; k <= 4; ++k) ref.advance_to(c.t_end * k / 4);
 
   ASSERT_GT(ref.log().size(), 2u * c.n) << "the run is too short to test anything";
   for (size_t k = 0; k < std::min(log.size(), ref.log().size()); ++k) {
@@ -75,6 +78,8 @@ TEST(ReferenceEngine, DiluteSameEvents) { compare({64, 0.0429, 0.9, 8.0, 0}); }
 // guarded near-collapse), and there the order of events is set by round-off. Up to the first
 // such burst (t ~ 1.35 for this seed) the fast engine must find every collision the reference does.
 TEST(ReferenceEngine, VeryInelasticDenseSameEvents) { compare({128, 0.214, 0.1, 1.2, 128}); }
+// The TC model (t_c = 0.002, ~1 % of a collision time) elastic within t_c of a contact.
+TEST(ReferenceEngine, TcModelSameEvents) { compare({128, 0.214, 0.1, 1.2, 128, 0.002}); }
 
 }  // namespace
 }  // namespace grangas

@@ -213,7 +213,7 @@ TEST(ConfigSchema, EveryFieldIsKnownToTheParser) {
   EXPECT_EQ(sizeof(SystemConfig), 32u);
   EXPECT_EQ(sizeof(ForcingConfig), 80u);
   EXPECT_EQ(sizeof(RunConfig), 48u);
-  EXPECT_EQ(sizeof(EngineConfig), 16u);
+  EXPECT_EQ(sizeof(EngineConfig), 24u + sizeof(std::string));
   EXPECT_EQ(sizeof(MeasureConfig), 120u);
   EXPECT_EQ(sizeof(OutputConfig), 24u + sizeof(std::string));
 }

@@ -1,5 +1,6 @@
 grangas_add_test(test_measure_distribution
   SOURCES test_sonine.cpp test_speed_distribution.cpp test_tail_fit.cpp test_fits.cpp
+          test_blocking.cpp
   LIBS grangas_measure grangas_theory)
 grangas_add_test(test_measure_correlation
   SOURCES test_correlation.cpp test_fft_vs_pairs.cpp

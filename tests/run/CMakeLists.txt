@@ -1,1 +1,3 @@
 grangas_add_test(test_run SOURCES test_run.cpp LIBS grangas_run)
+grangas_add_test(test_sampling_phase SOURCES test_sampling_phase.cpp LIBS grangas_run)
+grangas_add_test(test_collapse_model SOURCES test_collapse_model.cpp LIBS grangas_run)

@@ -1,0 +1,134 @@
+// measure/blocking.cpp — Flyvbjerg-Petersen blocking (see blocking.hpp).
+#include "measure/blocking.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+namespace grangas::measure {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+nlohmann::json num(double x) {
+  return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json();
+}
+
+struct Level {
+  double se, err;
+  std::size_t blocks;
+};
+
+// Standard error of the mean of y (treated as independent) and its uncertainty (FP Eq. 28).
+Level level_of(const std::vector<double>& y) {
+  const std::size_t m = y.size();
+  double mean = 0;
+  for (double v : y) mean += v;
+  mean /= double(m);
+  double c0 = 0;
+  for (double v : y) c0 += (v - mean) * (v - mean);
+  c0 /= double(m);
+  const double se = std::sqrt(c0 / double(m - 1));
+  return {se, se / std::sqrt(2.0 * double(m - 1)), m};
+}
+}  // namespace
+
+Blocking blocking(const std::vector<double>& x) {
+  Blocking b;
+  std::vector<double> y;
+  for (double v : x)
+    if (std::isfinite(v)) y.push_back(v);
+  b.n = y.size();
+  if (b.n < 2) {
+    b.mean = b.n ? y[0] : kNaN;
+    b.std = b.se = b.se_err = b.se_naive = b.tau_int = kNaN;
+    b.converged = false;
+    return b;
+  }
+  for (double v : y) b.mean += v;
+  b.mean /= double(b.n);
+  double s = 0;
+  for (double v : y) s += (v - b.mean) * (v - b.mean);
+  b.std = std::sqrt(s / double(b.n - 1));
+  b.se_naive = b.std / std::sqrt(double(b.n));
+
+  // Level l averages pairs of level l - 1 (an odd last value is dropped), FP Eq. 20.
+  std::vector<Level> levels;
+  for (;;) {
+    levels.push_back(level_of(y));
+    if (y.size() / 2 < kMinBlocks) break;
+    std::vector<double> z(y.size() / 2);
+    for (std::size_t i = 0; i < z.size(); ++i) z[i] = 0.5 * (y[2 * i] + y[2 * i + 1]);
+    y.swap(z);
+  }
+  for (const Level& l : levels) b.se_levels.push_back(l.se);
+
+  // The plateau starts at the first level that no later level exceeds by more than twice
+  // the later level's own uncertainty (se grows with the block size until blocks are longer
+  // than the correlation time, then stays within its errors, FP Sec. III).
+  const int top = int(levels.size()) - 1;
+  int chosen = top;
+  for (int l = 0; l <= top; ++l) {
+    bool plateau = true;
+    for (int k = l + 1; k <= top && plateau; ++k)
+      plateau = levels[size_t(k)].se <= levels[size_t(l)].se + 2.0 * levels[size_t(k)].err;
+    if (plateau) {
+      chosen = l;
+      break;
+    }
+  }
+  // A plateau needs a later level to confirm it; with a single level (n < 2 kMinBlocks)
+  // nothing can be said about correlations and the naive error is all there is.
+  b.level = chosen;
+  b.converged = chosen < top;
+  b.correlated = chosen > 0;
+  b.se = levels[size_t(chosen)].se;
+  b.se_err = levels[size_t(chosen)].err;
+  b.tau_int = b.se_naive > 0 ? 0.5 * (b.se / b.se_naive) * (b.se / b.se_naive) : 0.5;
+  return b;
+}
+
+nlohmann::json blocking_json(const Blocking& b) {
+  return {{"mean", num(b.mean)},     {"std", num(b.std)},         {"se", num(b.se)},
+          {"se_err", num(b.se_err)}, {"tau_int", num(b.tau_int)}, {"correlated", b.correlated},
+          {"converged", b.converged}};
+}
+
+std::string blocking_warning(const std::string& name, const nlohmann::json& e) {
+  auto get = [&](const char* k) {
+    return e.contains(k) && e[k].is_number() ? e[k].get<double>() : kNaN;
+  };
+  const double se = get("se"), tau = get("tau_int");
+  if (!std::isfinite(se)) return {};
+  if (!e.value("converged", true))
+    return fmt::format(
+        "warning: {}: the blocking analysis found no plateau (se = {:.3g} at the last level, "
+        "tau_int >= {:.2g} data sets): the standard error is a lower bound",
+        name, se, tau);
+  if (e.value("correlated", false))
+    return fmt::format(
+        "warning: {}: data sets are correlated (tau_int = {:.2g} data sets): the standard error "
+        "{:.3g} is {:.2g} times std/sqrt(M)",
+        name, tau, se, std::sqrt(2.0 * tau));
+  return {};
+}
+
+namespace {
+void walk(const nlohmann::json& j, const std::string& name, std::vector<std::string>& out) {
+  if (!j.is_object()) return;
+  if (j.contains("se") && j.contains("converged")) {
+    const std::string w = blocking_warning(name, j);
+    if (!w.empty()) out.push_back(w);
+  }
+  for (const auto& [k, v] : j.items()) walk(v, name.empty() ? k : name + "." + k, out);
+}
+}  // namespace
+
+std::vector<std::string> blocking_warnings(const nlohmann::json& summary) {
+  std::vector<std::string> out;
+  walk(summary, "", out);
+  return out;
+}
+
+}  // namespace grangas::measure

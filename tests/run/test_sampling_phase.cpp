@@ -1,0 +1,74 @@
+// Data sets off the kick phase (docs/measurements.md): even N, odd N (N_k = N - 1) and few
+// kicks (N_k << N) give the same T and a2, and the snapshot T agrees with the time average.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/config.hpp"
+#include "run/run.hpp"
+#include "theory/enskog.hpp"
+#include "theory/sonine_theory.hpp"
+
+namespace grangas {
+namespace {
+
+namespace fs = std::filesystem;
+
+nlohmann::json run_once(std::vector<std::string> sets, const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("grangas_test_phase_" + name);
+  fs::remove_all(dir);
+  // e = 0.3 and kicks every 0.2 collision times (the largest allowed): between two global
+  // kicks T falls by zeta dtbar = (1 - e^2)/3 * 0.2 = 6 %, so a data set taken just before
+  // (after) a kick reads T about 3 % low (high), and a2 shifts the other way.
+  for (const char* s : {"system.volume_fraction=0.1", "system.restitution=0.3",
+                        "forcing.kick_interval=0.2", "run.data_sets=32", "run.data_set_interval=5",
+                        "run.equilibration=30", "measure.correlations=false"})
+    sets.push_back(s);
+  // F fixed (no refinement), so that T is the physics' answer, not the refinement's.
+  const double f = theory::noise_strength(0.3, 0.1, 1.0, theory::a2_hs(3, 0.3));
+  sets.push_back("forcing.strength=" + std::to_string(f));
+  Config c = parse_config("", sets);
+  RunOptions o;
+  o.out_dir = dir.string();
+  o.quiet = true;
+  EXPECT_EQ(run_simulation(c, o), 0);
+  std::ifstream in(dir / "summary.json");
+  return nlohmann::json::parse(in);
+}
+
+double se(const nlohmann::json& e) {
+  return e["se"].get<double>();
+}
+double mean(const nlohmann::json& e) {
+  return e["mean"].get<double>();
+}
+
+// Tolerance: 4 combined standard errors (blocking). The snapshot T of one data set spreads
+// by sqrt(2/(3N)) = 2.6 % (N = 1000) and by the sawtooth, 6 % / sqrt(12) = 1.7 %, so over
+// M = 32 sets se ~ 0.55 %: 4 se ~ 2.2 %, below the 3 % phase bias of sampling at a fixed
+// phase, which this test therefore detects (it failed with data sets at kick times).
+TEST(SamplingPhase, EvenOddAndFewKicksAgree) {
+  const nlohmann::json even = run_once({"system.n_particles=2000"}, "even");
+  const nlohmann::json odd = run_once({"system.n_particles=2001"}, "odd");
+  const nlohmann::json few = run_once({"system.n_particles=2000", "forcing.kicked=200"}, "few");
+  for (const nlohmann::json* j : {&even, &odd, &few}) {
+    const nlohmann::json& t = (*j)["temperature"];
+    const nlohmann::json& snap = t["snapshot"];
+    // The snapshot T measures the time average when the phase is uniform.
+    EXPECT_NEAR(mean(snap), mean(t), 4 * std::hypot(se(snap), se(t))) << (*j)["n_particles"];
+  }
+  auto agree = [](const nlohmann::json& a, const nlohmann::json& b, const char* what) {
+    EXPECT_NEAR(mean(a), mean(b), 4 * std::hypot(se(a), se(b))) << what;
+  };
+  for (const nlohmann::json* j : {&odd, &few}) {
+    agree(even["temperature"]["snapshot"], (*j)["temperature"]["snapshot"], "T snapshot");
+    agree(even["temperature"], (*j)["temperature"], "T time average");
+    agree(even["sonine"]["a2"], (*j)["sonine"]["a2"], "a2");
+  }
+}
+
+}  // namespace
+}  // namespace grangas
