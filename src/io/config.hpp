@@ -60,6 +60,8 @@ struct EngineConfig {
   // threads of the engine's batch work; 0 = all cores (shared by replicas run at once).
   // Results do not depend on it, so a run may resume with another value.
   int threads = 0;
+  std::string collapse_model = "guard";  // "guard" | "tc" (TC model, docs/collapse.md)
+  double tc_time = 1e-3;  // TC model contact duration t_c, in mean collision times
   bool operator==(const EngineConfig&) const = default;
 };
 

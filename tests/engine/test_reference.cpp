@@ -15,6 +15,7 @@ struct Case {
   uint32_t n;
   double nu, e, t_end;
   int kicked;  // 0 = no forcing
+  double tc = 0;  // TC model contact time (0 = off)
 };
 
 // Round-off (1e-16) grows by chaos at a few e-folds per collision time; over the short runs
@@ -56,8 +57,9 @@ void compare(const Case& c) {
   auto vel = maxwellian_velocities(c.n, 1.0, 11);
   std::optional<WhiteNoiseParams> forcing;
   if (c.kicked) forcing = WhiteNoiseParams{0.5, 0.05, uint32_t(c.kicked), 5};
-  testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing);
-  ref.advance_to(c.t_end);
+  testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing, c.tc);
+  // The same boundaries as the fast engine: the TC memory starts afresh at each advance_to.
+  for (int k = 1; k <= 4; ++k) ref.advance_to(c.t_end * k / 4);
   ASSERT_GT(ref.log().size(), 2u * c.n) << "the run is too short to test anything";
   using Simd = EngineParams::Simd;
   for (unsigned threads : {1u, 2u})
@@ -72,6 +74,7 @@ void compare(const Case& c) {
       p.reorder_every = 3;
       p.threads = threads;
       p.simd = simd;
+      p.tc_time = c.tc;
       Engine fast(p, pos, vel);
       ASSERT_EQ(fast.threads(), threads);
       std::vector<CollisionRecord> log;
@@ -100,9 +103,9 @@ TEST(ReferenceEngine, DiluteSameEvents) {
 // e = 0.1 at high density: clusters form in which a few spheres recollide ~1e-11 apart (a
 // guarded near-collapse), and there the order of events is set by round-off. Up to the first
 // such burst (t ~ 1.35 for this seed) the fast engine must find every collision the reference does.
-TEST(ReferenceEngine, VeryInelasticDenseSameEvents) {
-  compare({128, 0.214, 0.1, 1.2, 128});
-}
+TEST(ReferenceEngine, VeryInelasticDenseSameEvents) { compare({128, 0.214, 0.1, 1.2, 128}); }
+// The TC model (t_c = 0.002, ~1 % of a collision time) elastic within t_c of a contact.
+TEST(ReferenceEngine, TcModelSameEvents) { compare({128, 0.214, 0.1, 1.2, 128, 0.002}); }
 
 }  // namespace
 }  // namespace grangas

@@ -213,7 +213,7 @@ TEST(ConfigSchema, EveryFieldIsKnownToTheParser) {
   EXPECT_EQ(sizeof(SystemConfig), 32u + sizeof(std::string));  // + initial
   EXPECT_EQ(sizeof(ForcingConfig), 80u);
   EXPECT_EQ(sizeof(RunConfig), 64u + sizeof(std::string));  // + protocol, cooling_*
-  EXPECT_EQ(sizeof(EngineConfig), 16u);
+  EXPECT_EQ(sizeof(EngineConfig), 24u + sizeof(std::string));  // + collapse_model
   EXPECT_EQ(sizeof(MeasureConfig), 120u);
   EXPECT_EQ(sizeof(OutputConfig), 24u + sizeof(std::string));
 }
