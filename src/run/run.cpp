@@ -132,6 +132,7 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
       double sum = 0;
       for (double x : frac) sum += x;
       bar.update(sum, status);
+      if (options.progress) options.progress(sum, double(r), status);
     };
   };
   std::vector<ReplicaState> states(r);

@@ -19,6 +19,10 @@ struct RunOptions {
   bool quiet = false;         // no progress output
   bool print_summary = true;  // print the key numbers at the end
   int threads = 0;            // replicas run at once; 0 = min(R, hardware threads)
+  // Called (from the replicas' threads, one call at a time) with the work done of the total
+  // (one unit per replica) and a status such as "T = 1.002" at every stage and data set; may
+  // be empty. The Python front end forwards it to its callback or bar (src/python/run.cpp).
+  std::function<void(double done, double total, const std::string& status)> progress;
 };
 
 // Runs the simulation described by `config` from the start and writes config.toml,
