@@ -6,11 +6,13 @@
 
 #include <fcntl.h>
 #include <hdf5.h>
+#include <pwd.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <system_error>
 
@@ -36,12 +38,27 @@ constexpr const char* kGrowing[] = {"position/step",  "position/time",  "box/edg
                                     "position/value", "velocity/value", "engine_order/value"};
 constexpr int kNGrowing = 6;
 
+// H5MD's author is the person who ran the simulation (the creator is the program): the real
+// name of the account (GECOS up to the first comma), else its login, else $USER.
+std::string author_name() {
+  passwd pw{}, *found = nullptr;
+  std::vector<char> buf(16384);
+  if (getpwuid_r(getuid(), &pw, buf.data(), buf.size(), &found) == 0 && found != nullptr) {
+    const std::string gecos = pw.pw_gecos ? pw.pw_gecos : "";
+    const std::string real = gecos.substr(0, gecos.find(','));
+    if (!real.empty()) return real;
+    if (pw.pw_name && *pw.pw_name) return pw.pw_name;
+  }
+  const char* user = std::getenv("USER");
+  return user && *user ? user : "unknown";
+}
+
 // The empty H5MD file: metadata, box, extendable elements, parameters.
 void create_skeleton(const std::filesystem::path& part, std::size_t n,
                      const std::string& creator_version, const std::string& config_toml) {
   h5::File f(part.string());
   attr_ints(f.group("h5md"), "version", {1, 1});
-  attr_strings(f.group("h5md/author"), "name", {"grangas"});
+  attr_strings(f.group("h5md/author"), "name", {author_name()});
   attr_strings(f.group("h5md/creator"), "name", {"grangas"});
   attr_strings(f.group("h5md/creator"), "version", {creator_version});
   const int64_t box = f.group(all("box"));

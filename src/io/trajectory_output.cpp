@@ -59,7 +59,7 @@ TrajectoryOutput::TrajectoryOutput(const OutputConfig& output, const std::filesy
     h5md_ =
         std::make_unique<H5mdWriter>(H5mdWriter::resume(h5, box_length, n_particles, keep_frames));
   if (f == "extxyz" || f == "all") xyz_ = dir / "trajectory.xyz";
-  if (f == "lammps" || f == "all") lammps_ = dir / "trajectory.lammpstrj";
+  if (f == "lammps" || f == "all") lammps_ = dir / "trajectory.lammpsdump";
   // Lines per frame: extended XYZ N + 2, LAMMPS dump N + 9 (io/xyz_dump.hpp).
   for (auto [p, lines] : {std::pair{&xyz_, n_ + 2}, {&lammps_, n_ + 9}}) {
     if (p->empty()) continue;

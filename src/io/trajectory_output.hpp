@@ -1,6 +1,6 @@
 // io/trajectory_output.hpp — the run's trajectory files, chosen by [output]: nothing unless
 // output.snapshots; then trajectory.h5 (H5MD, output.snapshot_format = "h5md"), trajectory.xyz
-// ("extxyz"), trajectory.lammpstrj ("lammps") or all three ("all") in the run directory.
+// ("extxyz"), trajectory.lammpsdump ("lammps") or all three ("all") in the run directory.
 //
 // Each file is written as <name>.part, one frame per append(), and renamed to <name> by
 // close(): a run that dies leaves only .part files (readable up to the last complete frame)

@@ -20,10 +20,12 @@ void check(const Snapshot& snap) {
     throw std::invalid_argument("trajectory text: pos, vel and id of a snapshot differ in size");
 }
 
-// x y z vx vy vz of particle i, shortest round-trip text.
-void put_row(fmt::memory_buffer& out, const Snapshot& s, std::size_t i) {
+// x y z <middle> vx vy vz <last> of particle i, numbers as shortest round-trip text.
+void put_row(fmt::memory_buffer& out, const Snapshot& s, std::size_t i, std::string_view middle,
+             std::string_view last) {
   const Vec3 &p = s.pos[i], &v = s.vel[i];
-  fmt::format_to(std::back_inserter(out), "{} {} {} {} {} {}\n", p.x, p.y, p.z, v.x, v.y, v.z);
+  fmt::format_to(std::back_inserter(out), "{} {} {}{} {} {} {}{}\n", p.x, p.y, p.z, middle, v.x,
+                 v.y, v.z, last);
 }
 
 // Appends `text` to `path` (O_APPEND, created 0666 & ~umask) and fsyncs it.
@@ -65,12 +67,12 @@ std::string extxyz_frame(const Snapshot& snap) {
   const double L = snap.box_length;
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out),
-                 "{}\nLattice=\"{} 0 0 0 {} 0 0 0 {}\" Properties=species:S:1:pos:R:3:velo:R:3 "
-                 "Time={} pbc=\"T T T\"\n",
+                 "{}\nLattice=\"{} 0 0 0 {} 0 0 0 {}\" "
+                 "Properties=species:S:1:pos:R:3:masses:R:1:momenta:R:3 Time={} pbc=\"T T T\"\n",
                  snap.pos.size(), L, L, L, snap.time);
   for (std::size_t i : id_order(snap.id, snap.pos.size())) {
     fmt::format_to(std::back_inserter(out), "X ");
-    put_row(out, snap, i);
+    put_row(out, snap, i, " 1", "");  // m = 1: the momenta are the velocities
   }
   return fmt::to_string(out);
 }
@@ -81,12 +83,12 @@ std::string lammps_frame(const Snapshot& snap, int64_t step) {
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out),
                  "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS pp pp pp\n"
-                 "0 {}\n0 {}\n0 {}\nITEM: ATOMS id type x y z vx vy vz\n",
+                 "0 {}\n0 {}\n0 {}\nITEM: ATOMS id type x y z vx vy vz radius\n",
                  step, snap.pos.size(), L, L, L);
   for (std::size_t i : id_order(snap.id, snap.pos.size())) {
     const uint64_t id = snap.id.empty() ? i : snap.id[i];
     fmt::format_to(std::back_inserter(out), "{} 1 ", id + 1);  // LAMMPS ids are 1-based
-    put_row(out, snap, i);
+    put_row(out, snap, i, "", " 0.5");  // radius sigma / 2: OVITO draws the spheres to size
   }
   return fmt::to_string(out);
 }

@@ -3,11 +3,13 @@
 //
 // Extended XYZ, per frame (one line each; species "X": one kind of sphere):
 //   N
-//   Lattice="L 0 0 0 L 0 0 0 L" Properties=species:S:1:pos:R:3:velo:R:3 Time=t pbc="T T T"
-//   X x y z vx vy vz                                             (N rows)
-// LAMMPS dump, per frame:
+//   Lattice="L 0 0 0 L 0 0 0 L" Properties=species:S:1:pos:R:3:masses:R:1:momenta:R:3 Time=t
+//   pbc="T T T"
+//   X x y z 1 px py pz                                           (N rows)
+// ASE knows `momenta` and `masses` (not `velo`): with m = 1, get_velocities() returns v.
+// LAMMPS dump, per frame (the 9 header lines MDAnalysis' DumpReader expects: no ITEM: TIME):
 //   ITEM: TIMESTEP / step / ITEM: NUMBER OF ATOMS / N / ITEM: BOX BOUNDS pp pp pp / 0 L (x3)
-//   ITEM: ATOMS id type x y z vx vy vz / id+1 1 x y z vx vy vz   (N rows)
+//   ITEM: ATOMS id type x y z vx vy vz radius / id+1 1 x y z vx vy vz 0.5   (N rows)
 // LAMMPS ids are 1-based, so the dump's id is the grangas id + 1. Numbers are written as the
 // shortest text that reads back to the same double. Units are reduced (sigma = m = 1).
 #pragma once

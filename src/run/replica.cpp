@@ -168,7 +168,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
     job.log(std::string("error: ") + st.failure);
   }
   st.phase = ReplicaPhase::Done;
-  trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpstrj)
+  trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpsdump)
   checkpoint();        // the final one: everything the pooled summary needs
   return st;
 }

@@ -1,5 +1,5 @@
 // tests/h5md/h5md_fixture.cpp — writes OUTDIR/trajectory.h5 (H5MD), trajectory.xyz,
-// trajectory.lammpstrj and expected.json (the same frames in id order: time, box, positions,
+// trajectory.lammpsdump and expected.json (the same frames in id order: time, box, positions,
 // velocities) so that test_mdanalysis.py can check what third-party readers make of them.
 // Usage: h5md_fixture OUTDIR
 #include <cstdio>

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Opens grangas's trajectory.h5 with MDAnalysis' H5MD reader (Debian's python3-mdanalysis) and
 checks positions, velocities, box, time and step against the values the C++ fixture wrote; also
-reads trajectory.lammpstrj with MDAnalysis' LAMMPS dump reader and trajectory.xyz with
+reads trajectory.lammpsdump with MDAnalysis' LAMMPS dump reader and trajectory.xyz with
 h5py-free text parsing. Exits 77 (ctest SKIP_RETURN_CODE) when MDAnalysis is not installed.
 
 Usage: test_mdanalysis.py PATH/TO/h5md_fixture
@@ -53,14 +53,16 @@ def main():
             check(int(ts.data["step"]) == fr["step"], f"step {ts.data['step']}")
         u.trajectory.close()
 
-        # LAMMPS dump: ids are 1-based; MDAnalysis sorts atoms by id.
-        lu = mda.Universe(os.path.join(d, "trajectory.lammpstrj"), format="LAMMPSDUMP",
-                          topology_format="LAMMPSDUMP")
+        # LAMMPS dump: ids are 1-based; MDAnalysis sorts atoms by id. The .lammpsdump extension
+        # is MDAnalysis' own, so its defaults pick the reader and the topology parser.
+        lu = mda.Universe(os.path.join(d, "trajectory.lammpsdump"))
         check(len(lu.atoms) == n, "LAMMPS atom count")
         check(lu.trajectory.n_frames == len(want["frames"]), "LAMMPS frame count")
         for ts, fr in zip(lu.trajectory, want["frames"]):
             check(np.allclose(ts.positions, np.array(fr["pos"]), rtol=1e-6, atol=1e-6),
                   f"LAMMPS positions of frame {ts.frame}")
+            check(np.allclose(ts.velocities, np.array(fr["vel"]), rtol=1e-6, atol=1e-6),
+                  f"LAMMPS velocities of frame {ts.frame}")
             check(np.allclose(ts.dimensions[:3], [L, L, L]), "LAMMPS box")
 
         # Extended XYZ: the same numbers to the last bit.
@@ -72,7 +74,8 @@ def main():
             check(f'Lattice="{L:g} 0 0 0 {L:g} 0 0 0 {L:g}"' in block[1], block[1])
             rows = np.array([[float(x) for x in r.split()[1:]] for r in block[2:]])
             check(np.array_equal(rows[:, :3], np.array(fr["pos"])), "xyz positions")
-            check(np.array_equal(rows[:, 3:], np.array(fr["vel"])), "xyz velocities")
+            check(np.all(rows[:, 3] == 1.0), "xyz masses")
+            check(np.array_equal(rows[:, 4:], np.array(fr["vel"])), "xyz momenta = velocities")
     print(f"MDAnalysis {mda.__version__}: H5MD, LAMMPS dump and extended XYZ checks passed")
 
 

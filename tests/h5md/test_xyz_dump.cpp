@@ -60,15 +60,16 @@ TEST(ExtXyz, FrameLayoutAndExactNumbersInIdOrder) {
   ASSERT_EQ(l.size(), 22u);
   EXPECT_EQ(l[0], "20");
   EXPECT_EQ(l[1],
-            "Lattice=\"7.5 0 0 0 7.5 0 0 0 7.5\" Properties=species:S:1:pos:R:3:velo:R:3 "
-            "Time=37.6 pbc=\"T T T\"");
+            "Lattice=\"7.5 0 0 0 7.5 0 0 0 7.5\" "
+            "Properties=species:S:1:pos:R:3:masses:R:1:momenta:R:3 Time=37.6 pbc=\"T T T\"");
   for (std::size_t i = 0; i < 20; ++i) {
     EXPECT_EQ(l[2 + i].substr(0, 2), "X ");
     const std::vector<double> v = numbers(l[2 + i], 1);
-    ASSERT_EQ(v.size(), 6u);
+    ASSERT_EQ(v.size(), 7u);
+    EXPECT_EQ(v[3], 1.0);  // mass
     for (int a = 0; a < 3; ++a) {
       EXPECT_EQ(v[a], sorted.pos[i][a]);
-      EXPECT_EQ(v[3 + a], sorted.vel[i][a]);
+      EXPECT_EQ(v[4 + a], sorted.vel[i][a]);  // momentum = velocity at m = 1
     }
   }
 }
@@ -86,17 +87,18 @@ TEST(LammpsDump, FrameLayoutOneBasedIds) {
                                          "0 4",
                                          "0 4",
                                          "0 4",
-                                         "ITEM: ATOMS id type x y z vx vy vz"};
+                                         "ITEM: ATOMS id type x y z vx vy vz radius"};
   for (std::size_t k = 0; k < head.size(); ++k) EXPECT_EQ(l[k], head[k]);
   for (std::size_t i = 0; i < 12; ++i) {
     const std::vector<double> v = numbers(l[9 + i], 0);
-    ASSERT_EQ(v.size(), 8u);
+    ASSERT_EQ(v.size(), 9u);
     EXPECT_EQ(v[0], double(sorted.id[i] + 1));
     EXPECT_EQ(v[1], 1.0);
     for (int a = 0; a < 3; ++a) {
       EXPECT_EQ(v[2 + a], sorted.pos[i][a]);
       EXPECT_EQ(v[5 + a], sorted.vel[i][a]);
     }
+    EXPECT_EQ(v[8], 0.5);  // radius
   }
 }
 
@@ -130,7 +132,7 @@ TEST(TrajectoryOutput, AllFormatsArePublishedOnlyOnClose) {
     TrajectoryOutput out(cfg, d, 4.0, 8, "[system]\n");
     out.append(test::shuffled_frame(8, 4.0, 0));
     out.append(test::shuffled_frame(8, 4.0, 1));
-    for (const char* name : {"trajectory.h5", "trajectory.xyz", "trajectory.lammpstrj"}) {
+    for (const char* name : {"trajectory.h5", "trajectory.xyz", "trajectory.lammpsdump"}) {
       EXPECT_FALSE(fs::exists(d / name)) << name;
       EXPECT_TRUE(fs::exists(d / (std::string(name) + ".part"))) << name;
     }
@@ -139,7 +141,7 @@ TEST(TrajectoryOutput, AllFormatsArePublishedOnlyOnClose) {
   }
   EXPECT_EQ(H5mdReader(d / "trajectory.h5").frames(), 2u);
   EXPECT_EQ(lines(slurp(d / "trajectory.xyz")).size(), 2u * 10u);
-  EXPECT_EQ(lines(slurp(d / "trajectory.lammpstrj")).size(), 2u * 17u);
+  EXPECT_EQ(lines(slurp(d / "trajectory.lammpsdump")).size(), 2u * 17u);
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_NE(e.path().extension(), ".part") << e.path();
 
@@ -173,7 +175,7 @@ TEST(TrajectoryOutput, ResumesEveryFormatAtTheCheckpoint) {
   EXPECT_EQ(H5mdReader(d / "trajectory.h5").frames(), 2u);
   const std::string want_xyz = extxyz_frame(f[0]) + extxyz_frame(f[2]);
   EXPECT_EQ(slurp(d / "trajectory.xyz"), want_xyz);
-  EXPECT_EQ(slurp(d / "trajectory.lammpstrj"), lammps_frame(f[0], 0) + lammps_frame(f[2], 1));
+  EXPECT_EQ(slurp(d / "trajectory.lammpsdump"), lammps_frame(f[0], 0) + lammps_frame(f[2], 1));
   {  // Published, then the run died before its final checkpoint (2 data sets): done again.
     TrajectoryOutput out(cfg, d, 4.0, 6, "", 2);
     out.close();
