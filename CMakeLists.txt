@@ -14,6 +14,13 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
 
 option(GRANGAS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANGAS_BUILD_BENCH "Build the benchmarks" ON)
+option(GRANGAS_BUILD_PYTHON "Build the Python package grangas (pybind11)" ON)
+if(GRANGAS_BUILD_PYTHON)
+  # The static libraries also go into the Python module. Without semantic interposition -fPIC
+  # keeps the inlining of -fPIE, so the executables run the same code (docs/python.md).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -45,7 +52,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
 include(GNUInstallDirs)
+include(cmake/GrangasPython.cmake)
 add_subdirectory(src)
+if(GRANGAS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # `cmake --install build` (default prefix /usr/local): bin/grangas, the MPI plugin in
 # lib/grangas (where the executable looks for it), and share/grangas/{python,examples}, which the

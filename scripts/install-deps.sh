@@ -9,6 +9,9 @@ PKGS=(
   libgtest-dev libgmock-dev libbenchmark-dev
   python3-numpy python3-matplotlib python3-h5py
   python3-mdanalysis
+  # the Python package grangas (docs/python.md): bindings, its readers' targets, its tests
+  pybind11-dev python3-pybind11 python3-dev python3-tqdm python3-pandas python3-xarray
+  python3-gsd python3-ase python3-pytest python3-nbclient python3-nbformat python3-ipykernel
   chromium  # headless browser of tests/figures/test_report_chromium.py (report.html renders)
 )
 missing=()

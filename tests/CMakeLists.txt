@@ -12,7 +12,7 @@ function(grangas_add_test NAME)
   endif()
 endfunction()
 
-foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install)
+foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -1,0 +1,31 @@
+"""grangas.measure: the samplers of src/measure on your own numpy arrays (docs/python.md).
+
+Velocities and positions are (N, 3) float arrays in the units of grangas (sigma = m = 1).
+The numbers are those that summary.json and results.h5 hold for the same data set.
+"""
+from ._core import core
+from .config import Config
+
+_m = core.measure
+
+thermal_state = _m.thermal_state  # (velocities) -> (<v>, T of Eq. 6)
+scaled_speeds_squared = _m.scaled_speeds_squared  # c^2 = |v - <v>|^2 / (2T)
+mb_bin_probability = _m.mb_bin_probability
+
+
+def speed_distribution(velocities, speed_bin=0.1, speed_max=6.0):
+    """f(c) (Eq. 22), g(c) (Eq. 18, exact MB bin masses) and f~(c) (Fig. 9) of one data set:
+    a dict of arrays c, c_edges, f, g, f_tilde, counts and the totals."""
+    return _m.speed_distribution(velocities, speed_bin, speed_max)
+
+
+def sonine(velocities, order=5):
+    """a_1..a_K by Eq. 20 ("orthogonality") and Eq. 21 ("recursion"), and <c^2k> ("moments")."""
+    return _m.sonine(velocities, order)
+
+
+def velocity_correlation(positions, velocities, box_length, config=None):
+    """<v1|| v2||>(r) / T (Eq. 25), g(r), and the approaching / separating split, with the
+    [measure] settings of `config` (a Config, a dict or None for the defaults)."""
+    cfg = config if isinstance(config, Config) else Config(config)
+    return _m.velocity_correlation(positions, velocities, float(box_length), cfg.to_toml())

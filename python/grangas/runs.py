@@ -1,0 +1,131 @@
+"""grangas.run / resume / load and the Run object: one run directory from Python.
+
+``run(config, out=...)`` calls the run driver of ``grangas run`` (same summary.json and
+results.h5 bit for bit for the same config and seed, apart from wall-clock fields). Ctrl-C (or
+"interrupt kernel" in Jupyter) stops it at the next data-set boundary with a checkpoint and
+raises KeyboardInterrupt; ``resume(dir)`` continues it.
+"""
+import json
+import warnings
+from pathlib import Path
+
+from ._core import core
+from .config import Config
+from .progress import make_reporter
+from . import results
+
+__all__ = ["Run", "load", "run", "resume"]
+
+
+class Run:
+    """A run directory: summary, config, curves of results.h5, trajectories (docs/python.md)."""
+
+    def __init__(self, path, exit_code=0):
+        self.path = Path(path)
+        self.exit_code = exit_code  # 0, or 3 after an inelastic collapse (partial results)
+        if not (self.path / "config.toml").is_file():
+            raise core.InputError(f"'{self.path}' holds no run (no config.toml)")
+
+    def __repr__(self):
+        return f"grangas.Run('{self.path}')"
+
+    @property
+    def config(self):
+        return Config(self.path / "config.toml")
+
+    @property
+    def summary(self):
+        """summary.json as a dict."""
+        return json.loads((self.path / "summary.json").read_text())
+
+    @property
+    def results_file(self):
+        return self.path / "results.h5"
+
+    def curves(self):
+        """Names ("group/name") of the curves in results.h5."""
+        return results.curve_names(self.results_file)
+
+    def curve(self, name):
+        """A Curve(name, axis_name, axis, mean, std, per_set, count, attrs); `name` is
+        "distribution/f" or, when unique, "f"."""
+        return results.read_curve(self.results_file, name)
+
+    def scalars(self):
+        """The scalars of results.h5 as {"group/name": value}."""
+        return results.read_scalars(self.results_file)
+
+    def to_xarray(self):
+        """Every curve as an xarray.Dataset: <group>/<name> (mean), _std, _per_set (data_set x
+        axis), on their axes as coordinates; attrs carry quantity, units, equation."""
+        return results.to_xarray(self.results_file)
+
+    def to_dataframe(self):
+        """One row per data set: time, temperature, ... (the per-data-set scalars)."""
+        return results.per_set_frame(self.results_file)
+
+    def universe(self, **kwargs):
+        """trajectory.h5 as an MDAnalysis Universe (reduced units kept)."""
+        from .trajectory import universe
+        return universe(self.path / "trajectory.h5", **kwargs)
+
+    def trajectory(self, engine_order=False):
+        """[Snapshot] of trajectory.h5 (h5py), in id order; engine_order=True gives the
+        particles in the order the run measured them (grangas.measure then repeats its sums)."""
+        from .trajectory import read_frames
+        return read_frames(self.path / "trajectory.h5", engine_order)
+
+    def to_gsd(self, path):
+        """Writes trajectory.h5 as a GSD file (HOOMD-blue, OVITO) and returns its path."""
+        from .trajectory import write_gsd
+        return write_gsd(self.path / "trajectory.h5", path)
+
+
+def load(path):
+    """The run in directory `path`."""
+    return Run(path)
+
+
+def _interrupted(out):
+    return KeyboardInterrupt(f"interrupted: checkpoint written in '{out}'; continue with "
+                             f"grangas.resume('{out}')")
+
+
+def _drive(out, call, progress):
+    """Runs call(report) -> (exit code, interrupted); a KeyboardInterrupt raised inside the
+    progress callback arrives here after the run has written its checkpoint."""
+    report, close = make_reporter(progress)
+    try:
+        rc, interrupted = call(report)
+    except KeyboardInterrupt:
+        raise _interrupted(out) from None
+    finally:
+        close()
+    if interrupted or rc == 130:
+        raise _interrupted(out)
+    return rc
+
+
+def _finish(out, rc):
+    if rc == 3:
+        warnings.warn(f"'{out}': inelastic collapse the guard could not stop; what was "
+                      f"measured is kept (summary.json)", RuntimeWarning, stacklevel=3)
+    elif rc != 0:
+        raise RuntimeError(f"run in '{out}' stopped with exit code {rc}")
+    return Run(out, rc)
+
+
+def run(config=None, out=None, progress=True, threads=0, **tables):
+    """Runs `config` (Config, dict, TOML path or None; keyword tables on top) into directory
+    `out` (default grangas-out/<time>, as the CLI) and returns its Run."""
+    cfg = Config(config, **tables)
+    out = str(out) if out is not None else core.default_out_dir()
+    core.check_out_dir(out)
+    rc = _drive(out, lambda cb: core.run_simulation(cfg.to_toml(), out, cb, threads), progress)
+    return _finish(out, rc)
+
+
+def resume(path, progress=True, threads=0):
+    """Continues the stopped run in `path` from its checkpoints (bit for bit) to its end."""
+    rc = _drive(path, lambda cb: core.resume_simulation(str(path), cb, threads), progress)
+    return _finish(str(path), rc)

@@ -1,0 +1,31 @@
+// python/bindings.hpp — the parts of the compiled module grangas._grangas, one bind_* per file,
+// and the numpy <-> Vec3 conversions they share. The pure-Python package python/grangas wraps
+// these into the user-facing API (docs/python.md).
+#pragma once
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "core/vec3.hpp"
+
+namespace grangas::python {
+
+namespace py = pybind11;
+
+void bind_config(py::module_& m);   // config.cpp: parse, resolve, TOML / JSON of a Config
+void bind_run(py::module_& m);      // run.cpp: the run driver of `grangas run`, progress, Ctrl-C
+void bind_engine(py::module_& m);   // engine.cpp: Engine from numpy arrays
+void bind_theory(py::module_& m);   // theory.cpp: src/theory, as `grangas theory`
+void bind_measure(py::module_& m);  // measure.cpp: the samplers of src/measure on numpy arrays
+
+// An (N, 3) float64 array as Vec3s (copied); ValueError naming `what` for any other shape.
+std::vector<Vec3> to_vec3(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,
+                          const char* what);
+// Vec3s as a new (N, 3) float64 array.
+py::array_t<double> from_vec3(const std::vector<Vec3>& v);
+// A vector as a new 1-D float64 array.
+py::array_t<double> from_vector(const std::vector<double>& v);
+
+}  // namespace grangas::python

@@ -1,0 +1,125 @@
+// python/engine.cpp — grangas.Engine: the event-driven engine on numpy arrays, with the
+// EngineParams that the run driver builds from a config (run/plan: engine_params(make_plan)),
+// so kicks, restitution and collapse guard are those of `grangas run`; and the initial state
+// and the plan of a config (the time unit tau, F, the kick interval).
+#include "engine/engine.hpp"
+
+#include <pybind11/stl.h>
+
+#include <numeric>
+
+#include "core/errors.hpp"
+#include "engine/initial_state.hpp"
+#include "io/config.hpp"
+#include "python/bindings.hpp"
+#include "run/plan.hpp"
+
+namespace grangas::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+std::string fmt_count(size_t np, size_t nv, int64_t n) {
+  return "positions (" + std::to_string(np) + " rows) and velocities (" + std::to_string(nv) +
+         " rows) must both have system.n_particles = " + std::to_string(n) + " rows";
+}
+
+Engine make_engine(const std::string& toml_text, const Array& pos, const Array& vel,
+                   double start_time, uint64_t kick_step) {
+  const Config c = parse_config(toml_text);
+  std::vector<Vec3> p = to_vec3(pos, "positions"), v = to_vec3(vel, "velocities");
+  if (p.size() != v.size() || int64_t(p.size()) != c.system.n_particles)
+    throw InputError(fmt_count(p.size(), v.size(), c.system.n_particles));
+  return Engine(engine_params(make_plan(c), c), p, v, start_time, kick_step);
+}
+
+py::dict stats_dict(const EngineStats& s) {
+  py::dict d;
+  d["collisions"] = s.collisions;
+  d["guarded_collisions"] = s.guarded_collisions;
+  d["cell_crossings"] = s.cell_crossings;
+  d["stale_events"] = s.stale_events;
+  d["kicks"] = s.kicks;
+  d["kick_events"] = s.kick_events;
+  d["rebuilds"] = s.rebuilds;
+  d["injected_energy"] = s.injected_energy;
+  d["dissipated_energy"] = s.dissipated_energy;
+  d["virial"] = s.virial;
+  d["ke_integral"] = s.ke_integral;
+  return d;
+}
+
+// positions, velocities in id order, ids, time
+py::tuple snapshot_tuple(const Engine& e) {
+  const Snapshot s = e.snapshot();
+  std::vector<Vec3> pos(s.pos.size()), vel(s.vel.size());
+  for (size_t k = 0; k < s.id.size(); ++k) {
+    pos[s.id[k]] = s.pos[k];
+    vel[s.id[k]] = s.vel[k];
+  }
+  py::array_t<uint32_t> ids(py::ssize_t(s.id.size()));
+  std::iota(ids.mutable_data(), ids.mutable_data() + s.id.size(), 0u);
+  return py::make_tuple(from_vec3(pos), from_vec3(vel), ids, s.time);
+}
+
+py::dict plan_dict(const RunPlan& p) {
+  py::dict d;
+  d["n_particles"] = p.n;
+  d["box_length"] = p.box_length;
+  d["volume_fraction"] = p.volume_fraction;
+  d["restitution"] = p.restitution;
+  d["temperature"] = p.temperature;
+  d["strength"] = p.strength;
+  d["forced"] = p.forced;
+  d["refine"] = p.refine;
+  d["a2_hs"] = p.a2_hs;
+  d["collision_time"] = p.collision_time;
+  d["mean_kick_interval"] = p.mean_kick_interval;
+  d["kick_interval"] = p.kick_interval;
+  d["kicked"] = p.kicked;
+  d["equilibration_time"] = p.equilibration_time;
+  d["data_set_interval"] = p.data_set_interval;
+  d["note"] = p.note;
+  return d;
+}
+
+}  // namespace
+
+void bind_engine(py::module_& m) {
+  py::class_<Engine>(m, "Engine")
+      .def(py::init(&make_engine), py::arg("toml_text"), py::arg("positions"),
+           py::arg("velocities"), py::arg("start_time") = 0.0, py::arg("kick_step") = 0)
+      .def("advance_to", &Engine::advance_to, py::arg("t"),
+           py::call_guard<py::gil_scoped_release>(),
+           "process every event before t, then bring all particles to time t")
+      .def_property_readonly("time", &Engine::time)
+      .def_property_readonly("size", &Engine::size)
+      .def_property_readonly("box_length", &Engine::box_length)
+      .def_property_readonly("kick_step", &Engine::kick_step)
+      .def_property("noise_strength", &Engine::noise_strength, &Engine::set_noise_strength)
+      .def_property_readonly("stats", [](const Engine& e) { return stats_dict(e.stats()); })
+      .def("kinetic_energy", &Engine::kinetic_energy)
+      .def("momentum",
+           [](const Engine& e) {
+             const Vec3 p = e.momentum();
+             return from_vector({p.x, p.y, p.z});
+           })
+      .def("snapshot", &snapshot_tuple, "(positions, velocities, ids, time), in id order")
+      .def("min_pair_distance", &Engine::min_pair_distance_all_pairs);
+  m.def(
+      "lattice_positions", [](uint32_t n, double l) { return from_vec3(lattice_positions(n, l)); },
+      py::arg("n"), py::arg("box_length"));
+  m.def(
+      "maxwellian_velocities",
+      [](uint32_t n, double t, uint64_t seed) {
+        return from_vec3(maxwellian_velocities(n, t, seed));
+      },
+      py::arg("n"), py::arg("temperature"), py::arg("seed"));
+  m.def(
+      "plan",
+      [](const std::string& toml_text) { return plan_dict(make_plan(parse_config(toml_text))); },
+      py::arg("toml_text"), "run/plan's numbers for a config: tau, F, kick interval, ...");
+}
+
+}  // namespace grangas::python

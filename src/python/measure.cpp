@@ -1,0 +1,102 @@
+// python/measure.cpp — the samplers of src/measure on numpy arrays, so users measure their own
+// data with the code behind summary.json and results.h5: T (Eq. 6), f(c) and g(c) (Eq. 18,
+// 22), Sonine coefficients by Eq. 20 and Eq. 21, and the velocity correlation of Eq. 25.
+#include <pybind11/stl.h>
+
+#include "io/config.hpp"
+#include "measure/sonine.hpp"
+#include "measure/speed_distribution.hpp"
+#include "measure/thermal.hpp"
+#include "measure/velocity_correlation.hpp"
+#include "python/bindings.hpp"
+
+namespace grangas::python {
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+namespace ms = measure;
+
+std::vector<double> c2_of(const Array& velocities) {
+  const std::vector<Vec3> v = to_vec3(velocities, "velocities");
+  return ms::scaled_speeds_squared(v, ms::thermal_state(v));
+}
+
+py::dict speed_distribution(const Array& velocities, double speed_bin, double speed_max) {
+  const ms::SpeedBins bins(speed_bin, speed_max);
+  const ms::SpeedHistogram h = ms::histogram_speeds(c2_of(velocities), bins);
+  const ms::SpeedCurves s = ms::speed_curves(h, bins);
+  py::dict d;
+  d["c"] = from_vector(bins.centres());
+  d["c_edges"] = from_vector(bins.edges());
+  d["f"] = from_vector(s.f);
+  d["g"] = from_vector(s.g);
+  d["f_tilde"] = from_vector(s.f_tilde);
+  d["counts"] = from_vector(h.counts);
+  d["total"] = h.total;
+  d["overflow"] = h.overflow;
+  return d;
+}
+
+py::dict sonine(const Array& velocities, int order) {
+  const ms::SonineEstimate e = ms::sonine_coefficients(c2_of(velocities), order);
+  py::dict d;
+  d["orthogonality"] = from_vector(e.orthogonality);
+  d["recursion"] = from_vector(e.recursion);
+  d["moments"] = from_vector(e.moments);
+  return d;
+}
+
+py::dict correlation(const Array& positions, const Array& velocities, double box_length,
+                     const std::string& toml_text) {
+  const MeasureConfig cfg = parse_config(toml_text).measure;
+  const std::vector<Vec3> pos = to_vec3(positions, "positions");
+  std::vector<Vec3> vel = to_vec3(velocities, "velocities");
+  if (pos.size() != vel.size()) throw py::value_error("positions and velocities differ in length");
+  const ms::ThermalState th = ms::thermal_state(vel);
+  for (Vec3& v : vel) v -= th.mean_velocity;  // peculiar velocities, as the Sampler passes them
+  ms::CorrelationPass pass(cfg, box_length);
+  ms::CorrelationCurves c;
+  {
+    py::gil_scoped_release nogil;
+    c = pass.compute(pos, vel, th.temperature);
+  }
+  py::dict d;
+  d["r"] = from_vector(pass.shells().centres(pass.shells().n));
+  d["r_exact"] = from_vector(pass.shells().centres(pass.exact_shells()));
+  d["parallel"] = from_vector(c.parallel);
+  d["g"] = from_vector(c.g);
+  d["pre"] = from_vector(c.pre);
+  d["post"] = from_vector(c.post);
+  d["pre_fraction"] = from_vector(c.pre_fraction);
+  return d;
+}
+
+}  // namespace
+
+void bind_measure(py::module_& m) {
+  py::module_ s = m.def_submodule("measure", "src/measure on numpy arrays (docs/measurements.md)");
+  s.def(
+      "thermal_state",
+      [](const Array& velocities) {
+        const ms::ThermalState t = ms::thermal_state(to_vec3(velocities, "velocities"));
+        return py::make_tuple(
+            from_vector({t.mean_velocity.x, t.mean_velocity.y, t.mean_velocity.z}), t.temperature);
+      },
+      py::arg("velocities"), "(<v>, T of Eq. 6)");
+  s.def(
+      "scaled_speeds_squared", [](const Array& v) { return from_vector(c2_of(v)); },
+      py::arg("velocities"), "c^2 = |v - <v>|^2 / (2T)");
+  s.def("speed_distribution", &speed_distribution, py::arg("velocities"),
+        py::arg("speed_bin") = 0.1, py::arg("speed_max") = 6.0,
+        "f(c) (Eq. 22), g(c) (Eq. 18), f~(c) (Fig. 9) of one data set");
+  s.def("sonine", &sonine, py::arg("velocities"), py::arg("order") = 5,
+        "a_1..a_K by Eq. 20 (orthogonality) and Eq. 21 (recursion), and <c^2k>");
+  s.def("mb_bin_probability", py::vectorize(&ms::mb_bin_probability), py::arg("c0"), py::arg("c1"),
+        "exact Maxwell-Boltzmann mass of [c0, c1) (Eq. 11)");
+  s.def("velocity_correlation", &correlation, py::arg("positions"), py::arg("velocities"),
+        py::arg("box_length"), py::arg("toml_text") = std::string(),
+        "<v1|| v2||>(r) / T of Eq. 25 and g(r), with the [measure] settings of a config");
+}
+
+}  // namespace grangas::python

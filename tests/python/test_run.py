@@ -1,0 +1,119 @@
+"""grangas.run / resume / load: the CLI's run driver from Python.
+
+The same config and seed give the same summary.json (apart from wall-clock fields) and the same
+results.h5 numbers from grangas.run as from `grangas run`; Ctrl-C (SIGINT from outside) writes a
+checkpoint and raises KeyboardInterrupt, and grangas.resume finishes the run bit for bit.
+"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+
+import h5py
+import numpy as np
+import pytest
+
+import grangas
+from conftest import TINY, cli, strip_wall_clock
+
+
+def summary(path):
+    return strip_wall_clock(json.loads((path / "summary.json").read_text()))
+
+
+def same_results(a, b):
+    """Every dataset of results.h5 equal bit for bit (NaN = NaN), wall-clock attrs aside."""
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        names = []
+        fa.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+        for n in names:
+            x, y = fa[n][()], fb[n][()]
+            if isinstance(x, np.ndarray) and x.dtype.kind == "f":
+                assert np.array_equal(x, y, equal_nan=True), n
+            elif n != "config_toml":
+                assert np.all(x == y), n
+        return len(names)
+
+
+def test_run_matches_cli(exe, tiny, tmp_path):
+    calls = []
+    r = grangas.run(tiny, out=tmp_path / "py", progress=lambda d, t, s: calls.append((d, t, s)))
+    cli(exe, "run", tmp_path / "py" / "config.toml", "--out", tmp_path / "cli", "-q")
+    assert summary(tmp_path / "py") == summary(tmp_path / "cli")
+    assert same_results(tmp_path / "py" / "results.h5", tmp_path / "cli" / "results.h5") > 20
+    assert (tmp_path / "py" / "config.toml").read_text() == tiny.to_toml()
+    # progress: every stage and data set, increasing, ending at the whole
+    assert len(calls) >= 3 and calls[-1][0] == pytest.approx(calls[-1][1])
+    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    assert isinstance(r, grangas.Run) and r.exit_code == 0
+    assert r.summary["n_particles"] == 256 and r.config == tiny
+
+
+def test_run_refuses_a_directory_with_a_run(exe, tiny, tmp_path):
+    grangas.run(tiny, out=tmp_path / "a", progress=False)
+    with pytest.raises(grangas.InputError) as err:
+        grangas.run(tiny, out=tmp_path / "a", progress=False)
+    p = cli(exe, "run", "--out", tmp_path / "a", check=False)
+    assert p.returncode == 2 and p.stderr == f"grangas: error: {err.value}\n"
+
+
+def test_tqdm_bar_and_keyword_tables(tmp_path, capsys):
+    r = grangas.run(TINY, out=tmp_path / "k", progress=True, system={"restitution": 0.9})
+    assert r.config["system.restitution"] == 0.9
+    assert "100" in capsys.readouterr().err  # the bar reached 100 %
+
+
+CHILD = textwrap.dedent("""
+    import sys, grangas
+    cfg = grangas.Config(grangas.Config({tiny!r}), run={{"data_sets": 40}})
+    def progress(done, total, status):
+        print("progress", done, flush=True)
+    try:
+        grangas.run(cfg, out={out!r}, progress=progress)
+    except KeyboardInterrupt as e:
+        print("interrupted:", e, flush=True)
+        sys.exit(5)
+    sys.exit(0)
+""")
+
+
+def test_ctrl_c_checkpoints_and_resume_finishes_bit_for_bit(exe, tmp_path):
+    out = tmp_path / "int"
+    child = subprocess.Popen([sys.executable, "-c", CHILD.format(tiny=TINY, out=str(out))],
+                             stdout=subprocess.PIPE, text=True, env=os.environ.copy())
+    seen = 0
+    for line in child.stdout:
+        if line.startswith("progress"):
+            seen += 1
+            if seen == 3:  # in the middle of the data sets
+                child.send_signal(signal.SIGINT)
+        if line.startswith("interrupted"):
+            assert "grangas.resume" in line
+    assert child.wait(timeout=120) == 5
+    assert (out / "checkpoint.bin").is_file() and not (out / "summary.json").exists()
+    r = grangas.resume(out, progress=False)
+    cli(exe, "run", out / "config.toml", "--out", tmp_path / "whole", "-q")
+    assert summary(out) == summary(tmp_path / "whole")
+    assert r.summary["data_sets"] == 40
+
+
+def test_load_curves_xarray_dataframe(tiny, tmp_path):
+    grangas.run(tiny, out=tmp_path / "l", progress=False)
+    r = grangas.load(tmp_path / "l")
+    f = r.curve("distribution/f")
+    assert f.axis_name == "c" and f.per_set.shape == (3, len(f.axis)) and len(f.mean) == len(f.axis)
+    assert np.allclose(f.mean, f.per_set.mean(axis=0))
+    # Eq. 22: int f dc = 1 up to the mass beyond c_max (none at N = 256 in 6 thermal speeds)
+    assert np.sum(f.mean) * (f.axis[1] - f.axis[0]) == pytest.approx(1.0, abs=1e-12)
+    assert r.curve("orthogonality").name == "sonine/orthogonality"
+    with pytest.raises(KeyError):
+        r.curve("no_such_curve")
+    ds = r.to_xarray()
+    assert "distribution/f" in ds and ds["distribution/f"].dims == ("distribution/c",)
+    assert np.array_equal(ds["distribution/c"].values, f.axis)
+    assert ds["distribution/f_per_set"].shape == (3, len(f.axis))
+    df = r.to_dataframe()
+    assert len(df) == 3 and "temperature" in df and "time" in df
+    assert df["temperature"].mean() == pytest.approx(r.summary["temperature"]["mean"], rel=1e-12)
