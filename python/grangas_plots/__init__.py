@@ -1,11 +1,11 @@
 """grangas_plots — figures and reports of grangas runs (Moon, Shattuck & Swift, PRE 64, 031303).
 
-Run with ``/usr/bin/python3 -m grangas_plots figures DIR... --out FIGDIR`` (what ``grangas
+Run with ``python3 -m grangas_plots figures DIR... --out FIGDIR`` (what ``grangas
 figures`` does) or ``... reproduce`` (what ``grangas reproduce`` does). Modules:
 
 * ``loader``        run directories -> ``Run`` objects (summary.json, config.toml, results.h5)
 * ``selection``     which runs feed which figure (e sweep at one density, density sweeps)
-* ``theory``        the kinetic-theory curves (a2_HS corrected Eq. 12, a2_MM Eq. 16, f_MB, S_k)
+* theory curves come from ``grangas.theory`` (the C++ src/theory, docs/python.md)
 * ``recorder``      draws a series and remembers the plotted arrays and their source (sidecar)
 * ``fig_*``         one module per figure family (theory, distribution, sonine, correlations)
 * ``registry``      the list of the paper's figures and the functions that draw them

@@ -1,7 +1,7 @@
 """Small helpers shared by the figure modules: labels, index ranges, the density note."""
 import numpy as np
 
-from grangas_plots import theory
+from grangas import theory
 from grangas_plots.recorder import CannotDraw
 
 

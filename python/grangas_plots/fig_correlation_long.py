@@ -4,7 +4,7 @@ B r^-(1+alpha) (Sec. IV B 1). Values are <v1|| v2||>/T = 2 <c1|| c2||> (docs/mea
 import numpy as np
 from matplotlib.ticker import NullFormatter, ScalarFormatter
 
-from grangas_plots import theory
+from grangas import theory
 from grangas_plots.common import density_note, e_label, nu_label, require, require_correlations, upto
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick

@@ -4,7 +4,7 @@ first shell (r/sigma = 1.053) and extrapolated to contact (5th-order polynomial,
 against e and against density."""
 import numpy as np
 
-from grangas_plots import theory
+from grangas import theory
 from grangas_plots.common import density_note, e_label, require, require_correlations, upto
 from grangas_plots.fig_correlation_long import Y_LABEL, choose_density_sweep
 from grangas_plots.recorder import COLORS, CannotDraw

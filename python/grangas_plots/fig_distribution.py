@@ -2,7 +2,7 @@
 g(c) against the truncated Sonine series, and the high-energy tails of f~(c)."""
 import numpy as np
 
-from grangas_plots import theory
+from grangas import theory
 from grangas_plots.common import density_note, e_label, require, sonine_values, upto
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick, pick_pair

@@ -5,7 +5,7 @@ Figs. 4 and 5 overlay every method present (MD, DSMC, ...): each method's e swee
 main density. The other figures use the primary method (MD when present)."""
 import numpy as np
 
-from grangas_plots import theory
+from grangas import theory
 from grangas_plots.common import density_note, sonine_values
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick

@@ -1,7 +1,7 @@
 """Fig. 1: the predicted second Sonine coefficient a2 against e (needs no run)."""
 import numpy as np
 
-from grangas_plots import theory
+from grangas import theory
 
 E_GRID = np.linspace(0.0, 1.0, 201)
 

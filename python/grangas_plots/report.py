@@ -6,7 +6,7 @@ import html
 import os
 from pathlib import Path
 
-from grangas_plots import theory
+from grangas import theory
 from grangas_plots.report_tables import key_number_rows, parameter_rows, table
 
 CSS = """

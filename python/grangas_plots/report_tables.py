@@ -4,7 +4,7 @@ import html
 import math
 import os
 
-from grangas_plots import theory
+from grangas import theory
 
 
 def num(x, digits=4):

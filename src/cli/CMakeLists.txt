@@ -15,6 +15,10 @@ target_compile_definitions(grangas PRIVATE GRANGAS_VERSION="${PROJECT_VERSION}"
 # Where `grangas figures` / `reproduce` find python/grangas_plots and examples/ in the source tree.
 target_compile_definitions(grangas PRIVATE GRANGAS_PYTHON_SOURCE_DIR="${PROJECT_SOURCE_DIR}/python"
                                            GRANGAS_EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples")
+# The interpreter of the figures and where they find the package grangas (cli/python_package.hpp).
+target_compile_definitions(grangas PRIVATE
+  GRANGAS_PYTHON_INSTALL_DIR="${GRANGAS_PYTHON_INSTALL_DIR}"
+  GRANGAS_PYTHON_BUILD_DIR="${PROJECT_BINARY_DIR}/python")
 target_link_libraries(grangas PRIVATE grangas_sweep grangas_io grangas_run grangas_theory CLI11::CLI11 fmt::fmt)
 target_link_libraries(grangas PRIVATE grangas_dsmc)
 # The MPI plugin is loaded at run time only; build it with the executable (src/sweep).

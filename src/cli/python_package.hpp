@@ -1,5 +1,8 @@
 // cli/python_package.hpp — runs the plotting package `grangas_plots` (python/grangas_plots) with
-// the Python interpreter found at configure time for `grangas figures` and `grangas reproduce`.
+// the Python that CMake found (GRANGAS_PYTHON_EXECUTABLE; $GRANGAS_PYTHON overrides it) for
+// `grangas figures` and `grangas reproduce`. The figures import the package `grangas`, so its
+// directory goes on PYTHONPATH too: <exe dir>/../GRANGAS_PYTHON_INSTALL_DIR when installed, else
+// the build tree's GRANGAS_PYTHON_BUILD_DIR (compile definitions, src/cli/CMakeLists.txt).
 //
 // The package is looked up in this order: $GRANGAS_PLOTS_PATH (a directory holding
 // grangas_plots/), <executable dir>/../share/grangas/python (an installed tree), and the source
@@ -27,9 +30,12 @@ extern char** environ;
 
 namespace grangas::cli::python {
 
-// The interpreter CMake found (find_package(Python3), override -DPython3_EXECUTABLE).
-inline constexpr const char* kInterpreter = GRANGAS_PYTHON_EXECUTABLE;
 inline constexpr const char* kModule = "grangas_plots";
+
+inline std::string interpreter() {
+  const char* env = std::getenv("GRANGAS_PYTHON");
+  return env != nullptr && *env != '\0' ? env : GRANGAS_PYTHON_EXECUTABLE;
+}
 
 // The running executable (/proc/self/exe resolved), for launching runs of the same binary.
 inline std::filesystem::path executable() {
@@ -83,8 +89,9 @@ inline std::filesystem::path examples_root() {
 // Python (and the runs it launched, which checkpoint first) decide how to stop; the child gets
 // the default SIGINT disposition back.
 inline int run_module(const std::vector<std::string>& args) {
-  if (access(kInterpreter, X_OK) != 0) {
-    throw std::runtime_error(std::string(kInterpreter) +
+  const std::string python = interpreter();
+  if (access(python.c_str(), X_OK) != 0) {
+    throw std::runtime_error(python +
                              " not found: the figures need Debian's python3 with "
                              "python3-matplotlib, python3-h5py and python3-numpy "
                              "(scripts/install-deps.sh)");
@@ -92,6 +99,14 @@ inline int run_module(const std::vector<std::string>& args) {
   const std::string root = package_root().string();
   std::vector<std::string> env;
   std::string python_path = "PYTHONPATH=" + root;
+  const std::filesystem::path installed =
+      executable().parent_path() / ".." / GRANGAS_PYTHON_INSTALL_DIR / "grangas";
+  std::error_code ec;
+  if (std::filesystem::exists(installed / "__init__.py", ec)) {
+    python_path += ":" + std::filesystem::weakly_canonical(installed.parent_path(), ec).string();
+  } else if (std::filesystem::is_directory(GRANGAS_PYTHON_BUILD_DIR, ec)) {
+    python_path += std::string(":") + GRANGAS_PYTHON_BUILD_DIR;
+  }
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string entry = *e;
     if (entry.rfind("PYTHONPATH=", 0) == 0) {
@@ -103,7 +118,7 @@ inline int run_module(const std::vector<std::string>& args) {
   env.push_back(python_path);
   env.push_back("PYTHONDONTWRITEBYTECODE=1");  // no __pycache__ in the source tree
 
-  std::vector<std::string> argv_s = {kInterpreter, "-m", kModule};
+  std::vector<std::string> argv_s = {python, "-m", kModule};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   std::vector<char*> argv, envp;
   for (std::string& s : argv_s) argv.push_back(s.data());
@@ -125,12 +140,11 @@ inline int run_module(const std::vector<std::string>& args) {
   sigaction(SIGINT, &ignore, &previous);
 
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, kInterpreter, nullptr, &attr, argv.data(), envp.data());
+  const int rc = posix_spawn(&pid, python.c_str(), nullptr, &attr, argv.data(), envp.data());
   posix_spawnattr_destroy(&attr);
   if (rc != 0) {
     sigaction(SIGINT, &previous, nullptr);
-    throw std::runtime_error(std::string("cannot start ") + kInterpreter + ": " +
-                             std::strerror(rc));
+    throw std::runtime_error(std::string("cannot start ") + python + ": " + std::strerror(rc));
   }
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {

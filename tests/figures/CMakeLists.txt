@@ -1,10 +1,12 @@
 # Tests of `grangas figures`, `grangas reproduce` and the plotting package python/grangas_plots
-# (docs/figures.md), run by the configured Python3_EXECUTABLE against the real executable on tiny runs made by the
-# fixture figures.make_runs (N = 500, 4 data sets). The Chromium test skips (exit code 77) only
-# when /usr/bin/chromium is absent.
+# (docs/figures.md), run by the interpreter CMake found (cmake/GrangasPython.cmake) against the
+# real executable on tiny runs made by the fixture figures.make_runs (N = 500, 4 data sets); the
+# figures draw their theory curves with the package grangas (grangas.theory, the C++ theory).
+# The Chromium test skips (exit code 77) only when /usr/bin/chromium is absent.
 set(FIG_PY ${Python3_EXECUTABLE})
 set(FIG_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
-set(FIG_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/python;PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+set(FIG_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${GRANGAS_PYTHON_BUILD_DIR}"
+            "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
 
 function(grangas_figure_test NAME SCRIPT)
   add_test(NAME figures.${NAME}
@@ -14,7 +16,6 @@ function(grangas_figure_test NAME SCRIPT)
 endfunction()
 
 grangas_figure_test(make_runs make_runs.py FIXTURES_SETUP figure_runs)
-grangas_figure_test(theory_matches_cli test_theory_cli.py)
 grangas_figure_test(single_run test_single_run.py FIXTURES_REQUIRED figure_runs)
 grangas_figure_test(sweep test_sweep.py FIXTURES_REQUIRED figure_runs)
 grangas_figure_test(report_chromium test_report_chromium.py FIXTURES_REQUIRED figure_runs)
