@@ -90,9 +90,10 @@ void bind_engine(py::module_& m) {
   py::class_<Engine>(m, "Engine")
       .def(py::init(&make_engine), py::arg("toml_text"), py::arg("positions"),
            py::arg("velocities"), py::arg("start_time") = 0.0, py::arg("kick_step") = 0)
-      .def("advance_to", &Engine::advance_to, py::arg("t"),
-           py::call_guard<py::gil_scoped_release>(),
-           "process every event before t, then bring all particles to time t")
+      .def(
+          "advance_to", [](Engine& e, double t) { e.advance_to(t); }, py::arg("t"),
+          py::call_guard<py::gil_scoped_release>(),
+          "process every event before t, then bring all particles to time t")
       .def_property_readonly("time", &Engine::time)
       .def_property_readonly("size", &Engine::size)
       .def_property_readonly("box_length", &Engine::box_length)
