@@ -183,7 +183,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
     job.log(std::string("error: ") + st.failure);
   }
   st.phase = ReplicaPhase::Done;
-  trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpstrj)
+  trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpsdump)
   // final.h5: the state to seed the next run from (system.initial), in every replica's dir;
   // before the final checkpoint, so a run that dies in between writes it again on resume.
   write_final_state(job.dir, eng.snapshot(), st.config_toml, int64_t(st.sets.size()));

@@ -139,7 +139,7 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
       double sum = 0;
       for (double x : frac) sum += x;
       bar.update(sum, status);
-      if (options.on_progress) options.on_progress(sum / double(r));
+      if (options.progress) options.progress(sum, double(r), status);
     };
   };
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());

@@ -23,8 +23,10 @@ struct RunOptions {
   // threads of each engine's batch work; 0 = engine.threads of the config (whose 0 means the
   // cores divided among the replicas run at once). Results do not depend on it.
   int engine_threads = 0;
-  // Called (under a lock) with the fraction of the run done, e.g. for a sweep's overall line.
-  std::function<void(double)> on_progress;
+  // Called (from the replicas' threads, one call at a time) with the work done of the total
+  // (one unit per replica) and a status such as "T = 1.002" at every stage and data set; may
+  // be empty. The Python front end forwards it to its callback or bar (src/python/run.cpp).
+  std::function<void(double done, double total, const std::string& status)> progress;
 };
 
 // Runs the simulation described by `config` from the start and writes config.toml,

@@ -70,7 +70,10 @@ PointOutcome run_point(const Config& config, const fs::path& dir, int engine_thr
     options.quiet = true;
     options.print_summary = false;
     options.engine_threads = engine_threads;
-    options.on_progress = std::move(progress);
+    if (progress)
+      options.progress = [p = std::move(progress)](double done, double total, const std::string&) {
+        p(done / total);
+      };
     const int code = resume_simulation(options);
     if (stop_signal() != 0 && code >= 128) {
       PointOutcome o;
