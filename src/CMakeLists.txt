@@ -9,3 +9,5 @@ add_subdirectory(run)
 add_subdirectory(sweep)
 add_subdirectory(dsmc)
 add_subdirectory(cli)
+# The public C++ API: grangas::grangas, installed headers, the CMake package (docs/cpp_api.md).
+add_subdirectory(api)

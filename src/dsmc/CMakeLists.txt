@@ -6,4 +6,4 @@ add_library(grangas_dsmc collide.cpp noise.cpp solver.cpp plan.cpp simulate.cpp 
 target_link_libraries(grangas_dsmc
   PUBLIC grangas_core grangas_io grangas_measure grangas_theory nlohmann_json::nlohmann_json
   PRIVATE grangas_engine fmt::fmt Threads::Threads)
-target_include_directories(grangas_dsmc PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(grangas_dsmc PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)

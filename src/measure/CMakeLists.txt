@@ -22,4 +22,4 @@ target_link_libraries(grangas_measure
   PUBLIC grangas_core nlohmann_json::nlohmann_json
   PRIVATE ${GRANGAS_FFTW3_THREADS} PkgConfig::FFTW3 Threads::Threads
 )
-target_include_directories(grangas_measure PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(grangas_measure PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/install/install_test.sh BUILD_DIR — installs the build into a temporary prefix and, from a
 # directory outside the source tree, runs the installed `grangas run` on a tiny config and
-# `grangas figures` on its output. Other checks of the installed tree (e.g. `import grangas`)
+# `grangas figures` on its output, then builds and runs a consumer project (tests/install/consumer)
+# against the installed CMake package grangas::grangas. Other checks of the installed tree (e.g. `import grangas`)
 # can be appended below; $PREFIX and $WORK are the prefix and the scratch directory.
 set -euo pipefail
 BUILD=$(cd "$1" && pwd)
@@ -20,4 +21,11 @@ test -f run/summary.json && test -f run/results.h5
 MPLBACKEND=Agg "$PREFIX/bin/grangas" figures run --out figs > figures.log 2>&1 || {
   cat figures.log; exit 1; }
 ls figs | grep -q . || { echo "no figures written"; exit 1; }
+# The C++ API: a consumer project finds the installed CMake package and links grangas::grangas.
+test -f "$PREFIX/include/grangas/grangas.hpp" && test -f "$PREFIX/lib/cmake/grangas/grangasConfig.cmake"
+test ! -e "$PREFIX/include/io/h5_file.hpp"   # private headers stay private
+SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/consumer
+cmake -S "$SRC" -B consumer -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_BUILD_TYPE=Release \
+  > consumer.log 2>&1 && cmake --build consumer >> consumer.log 2>&1 || { cat consumer.log; exit 1; }
+./consumer/consumer
 echo "install test: ok ($PREFIX)"
