@@ -24,6 +24,12 @@ ls figs | grep -q . || { echo "no figures written"; exit 1; }
 # The C++ API: a consumer project finds the installed CMake package and links grangas::grangas.
 test -f "$PREFIX/include/grangas/grangas.hpp" && test -f "$PREFIX/lib/cmake/grangas/grangasConfig.cmake"
 test ! -e "$PREFIX/include/io/h5_file.hpp"   # private headers stay private
+# Every project header an installed header includes is installed too (src/api's list is closed).
+for h in $(cd "$PREFIX/include" && find . -name '*.hpp'); do
+  for inc in $(sed -n 's/^#include "\(.*\)"$/\1/p' "$PREFIX/include/$h"); do
+    test -f "$PREFIX/include/$inc" || { echo "$h includes $inc, which is not installed"; exit 1; }
+  done
+done
 SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/consumer
 cmake -S "$SRC" -B consumer -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_BUILD_TYPE=Release \
   > consumer.log 2>&1 && cmake --build consumer >> consumer.log 2>&1 || { cat consumer.log; exit 1; }
