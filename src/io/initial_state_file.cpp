@@ -91,22 +91,31 @@ std::optional<std::string> xyz_field(const std::string& line, const std::string&
   return std::nullopt;
 }
 
-// Columns of pos and velo in the Properties field (name:type:count triples).
-void xyz_columns(const std::string& path, const std::string& props, int& pos, int& vel) {
+// Columns of pos and of velo (or of ASE's momenta, with masses if present: what grangas writes)
+// in the Properties field (name:type:count triples).
+void xyz_columns(const std::string& path, const std::string& props, int& pos, int& vel, int& mom,
+                 int& mass) {
   std::vector<std::string> parts;
   std::stringstream ss(props);
   for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
   if (parts.size() % 3 != 0) fail(path, "its Properties field is not name:type:count triples");
-  pos = vel = -1;
+  pos = vel = mom = mass = -1;
   int col = 0;
   for (std::size_t k = 0; k < parts.size(); k += 3) {
     const int count = std::atoi(parts[k + 2].c_str());
     if (parts[k] == "pos" && count == 3) pos = col;
     if ((parts[k] == "velo" || parts[k] == "vel" || parts[k] == "velocities") && count == 3)
       vel = col;
+    if (parts[k] == "momenta" && count == 3) mom = col;
+    if (parts[k] == "masses" && count == 1) mass = col;
     col += count;
   }
-  if (pos < 0 || vel < 0) fail(path, "its Properties give no pos:R:3 and velo:R:3 columns");
+  if (vel < 0)
+    vel = mom;
+  else
+    mom = -1;
+  if (pos < 0 || vel < 0)
+    fail(path, "its Properties give no pos:R:3 and velo:R:3 (or momenta:R:3) columns");
 }
 
 double xyz_box(const std::string& path, const std::string& comment) {
@@ -153,8 +162,9 @@ InitialState read_xyz(const std::string& path, long long frame) {
   std::string comment;
   std::getline(in, comment);
   s.box_length = xyz_box(path, comment);
-  int pc = -1, vc = -1;
-  xyz_columns(path, xyz_field(comment, "Properties").value_or("species:S:1:pos:R:3"), pc, vc);
+  int pc = -1, vc = -1, mc = -1, mass_c = -1;
+  xyz_columns(path, xyz_field(comment, "Properties").value_or("species:S:1:pos:R:3"), pc, vc, mc,
+              mass_c);
   if (const auto t = xyz_field(comment, "Time")) s.time = std::strtod(t->c_str(), nullptr);
   s.pos.resize(n);
   s.vel.resize(n);
@@ -163,11 +173,13 @@ InitialState read_xyz(const std::string& path, long long frame) {
     std::stringstream row(line);
     std::vector<std::string> cols;
     for (std::string w; row >> w;) cols.push_back(w);
-    if (int(cols.size()) < std::max(pc, vc) + 3)
+    if (int(cols.size()) < std::max({pc + 3, vc + 3, mass_c + 1}))
       fail(path, fmt::format("row {} of frame {} has {} columns", i, s.frame, cols.size()));
+    // momenta / mass (m = 1 in grangas's files, so the velocities come back bit for bit)
+    const double m = (mc >= 0 && mass_c >= 0) ? std::strtod(cols[mass_c].c_str(), nullptr) : 1.0;
     for (int k = 0; k < 3; ++k) {
       s.pos[i][k] = std::strtod(cols[pc + k].c_str(), nullptr);
-      s.vel[i][k] = std::strtod(cols[vc + k].c_str(), nullptr);
+      s.vel[i][k] = std::strtod(cols[vc + k].c_str(), nullptr) / m;
     }
   }
   return s;

@@ -66,7 +66,10 @@ def test_engine_replays_the_cli_trajectory(exe, tmp_path):
     frames = run.trajectory()
     assert len(frames) == 3
     for k, fr in enumerate(frames):
-        eng.advance_to(t_start + (k + 1) * plan["data_set_interval"])
+        # Data set k is taken off the kick phase, at t_start + (k+1) dt + u_k dt_kick
+        # (docs/measurements.md): the frame's own time says where.
+        assert t_start + (k + 1) * plan["data_set_interval"] <= fr.time
+        eng.advance_to(fr.time)
         s = eng.snapshot()
         assert s.time == fr.time
         assert np.array_equal(s.positions, fr.positions), f"positions of data set {k}"

@@ -116,4 +116,7 @@ def test_load_curves_xarray_dataframe(tiny, tmp_path):
     assert ds["distribution/f_per_set"].shape == (3, len(f.axis))
     df = r.to_dataframe()
     assert len(df) == 3 and "temperature" in df and "time" in df
-    assert df["temperature"].mean() == pytest.approx(r.summary["temperature"]["mean"], rel=1e-12)
+    # data_sets/temperature is Eq. 6 at the data-set instants: the summary's temperature.snapshot
+    # (temperature.mean is the time average over the intervals, docs/measurements.md).
+    assert df["temperature"].mean() == pytest.approx(
+        r.summary["temperature"]["snapshot"]["mean"], rel=1e-12)
