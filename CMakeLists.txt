@@ -44,10 +44,9 @@ if(NOT Python3_EXECUTABLE)
   endif()
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
-# Where the installed `grangas` Python package goes, relative to the prefix: the dist-packages
-# directory Debian's python3 searches (/usr/local/lib/python3/dist-packages for /usr/local).
-set(GRANGAS_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
-    "install directory of the grangas Python package, relative to CMAKE_INSTALL_PREFIX")
+# Where the installed `grangas` Python package goes (GRANGAS_PYTHON_INSTALL_DIR, relative to the
+# prefix) is set in cmake/GrangasPython.cmake: the dist-packages directory Debian's python3
+# searches for that prefix (/usr/local/lib/python3.X/dist-packages for /usr/local).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
