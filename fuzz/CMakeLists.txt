@@ -3,7 +3,7 @@
 #   CXX=clang++ cmake -S fuzz -B build-fuzz -G Ninja && cmake --build build-fuzz
 # scripts/fuzz.sh builds, seeds and runs them (docs/restart.md).
 cmake_minimum_required(VERSION 3.22)
-project(grangas_fuzz LANGUAGES CXX)
+project(grangas_fuzz LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
@@ -16,6 +16,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_library(FFTW3_THREADS fftw3_threads REQUIRED)
 find_package(Threads REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C HL)
 
 set(SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 set(SAN -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
@@ -27,11 +28,15 @@ add_library(fuzz_parsers STATIC
   ${SRC}/io/config.cpp ${SRC}/io/config_checks.cpp ${SRC}/io/config_json.cpp
   ${SRC}/io/config_reader.cpp ${SRC}/io/config_schema.cpp ${SRC}/io/config_tables.cpp
   ${SRC}/io/config_toml.cpp
-  ${SRC}/io/atomic_file.cpp ${SRC}/sweep/sweep_spec.cpp ${SRC}/run/checkpoint.cpp)
+  ${SRC}/io/atomic_file.cpp ${SRC}/sweep/sweep_spec.cpp ${SRC}/run/checkpoint.cpp
+  # system.initial: the config reader takes N and the box from an H5MD / extended-XYZ file
+  ${SRC}/io/initial_state_file.cpp ${SRC}/io/h5md_reader.cpp ${SRC}/io/h5_file.cpp
+  ${SRC}/io/h5_ids.cpp)
 target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
-target_include_directories(fuzz_parsers PUBLIC ${SRC})
+target_include_directories(fuzz_parsers PUBLIC ${SRC} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
-                                          nlohmann_json::nlohmann_json)
+                                          nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
+                                          ${HDF5_C_HL_LIBRARIES})
 # The checkpoint meaning checks: the plan, the engine (its state decoder) and the sampler.
 file(GLOB CHECK_SRC ${SRC}/engine/*.cpp ${SRC}/forcing/*.cpp ${SRC}/measure/*.cpp
      ${SRC}/theory/*.cpp)
