@@ -1,6 +1,7 @@
 // checkpoint/process_util.hpp — test helpers: run the grangas binary (waiting, or in the
 // background to signal it), read files, compare run outputs without wall-clock fields.
 #pragma once
+#include <gtest/gtest.h>
 #include <hdf5.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -28,6 +29,18 @@ concept CanRestoreStats = requires(E& e, const EngineStats& s) {
   e.restore_stats(s);
 };
 inline constexpr bool kEngineCanResume = CanRestoreStats<Engine>;
+
+// An empty directory TempDir()/PREFIX_<pid>_<test name> holding run.toml = `config`; returns
+// the path of run.toml (its parent is the directory). The fixture of the process-level tests.
+inline fs::path fresh_run_dir(const std::string& prefix, const std::string& config) {
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       (prefix + "_" + std::to_string(::getpid()) + "_" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "run.toml") << config;
+  return dir / "run.toml";
+}
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -32,13 +32,8 @@ checkpoint_seconds = 0.01
 class FullDisk : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("grangas_full_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    cfg_ = dir_ / "run.toml";
-    std::ofstream(cfg_) << kConfig;
+    cfg_ = testing_util::fresh_run_dir("grangas_full", kConfig);
+    dir_ = cfg_.parent_path();
   }
   void TearDown() override {
     if (mounted_) ::umount2(tiny_.c_str(), MNT_DETACH);

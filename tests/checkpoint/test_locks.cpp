@@ -29,13 +29,8 @@ snapshots = true
 class Locks : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("grangas_locks_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    cfg_ = dir_ / "run.toml";
-    std::ofstream(cfg_) << kConfig;
+    cfg_ = testing_util::fresh_run_dir("grangas_locks", kConfig);
+    dir_ = cfg_.parent_path();
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);

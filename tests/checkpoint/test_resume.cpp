@@ -30,13 +30,8 @@ checkpoint_seconds = 0.001
 class Resume : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("grangas_resume_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    cfg_ = dir_ / "run.toml";
-    std::ofstream(cfg_) << kConfig;
+    cfg_ = testing_util::fresh_run_dir("grangas_resume", kConfig);
+    dir_ = cfg_.parent_path();
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(dir_);
