@@ -12,23 +12,31 @@
 // set, the same per second of this process's CPU time (collisions/cpu_s, cpu_s/dataset: what to
 // quote on a shared machine), the engine's bytes() per particle and the peak resident memory per
 // particle during the run (VmHWM, reset after construction through /proc/self/clear_refs, minus the
-// resident size before the engine existed).
+// resident size before the engine existed). Every case runs in its own child process (a later
+// case in the same process under-reported its peak), after one line of the machine's memory
+// latency (--no-calibrate skips it), which tells a slow day from a slow engine.
 //
 //   build-dir/bench/bench_engine                      the four cases, 2 iterations each
 //   build-dir/bench/bench_engine --benchmark_filter=heated/nu=21
 //   build-dir/bench/bench_engine --scaling            N = 1e4 .. 1e7 (docs/performance.md)
 #include <benchmark/benchmark.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
 #include <memory>
+#include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
 #include "engine/engine.hpp"
+#include "engine/huge_alloc.hpp"
 #include "engine/initial_state.hpp"
 
 namespace grangas {
@@ -133,17 +141,18 @@ void run_case(benchmark::State& state, Case c) {
   std::fflush(stdout);
 }
 
+struct Named {
+  std::string name;
+  Case c;
+};
+
 // The default cases, or with --scaling the table of docs/performance.md: N = 1e4 .. 1e7 at
 // nu = 21.4 %, elastic and heated, one thread and all cores (data sets shortened at large
 // N: the rate, not the statistics, is measured).
-void register_all(bool scaling) {
-  struct Named {
-    std::string name;
-    Case c;
-  };
-  std::vector<Named> cases;
+std::vector<Named> cases(bool scaling) {
+  std::vector<Named> out;
   if (!scaling) {
-    cases = {
+    out = {
         {"engine/heated/nu=4.29%/N=95495/threads=1", {95495, 0.0429, 0.5, true, 1}},
         {"engine/heated/nu=21.4%/N=477500/threads=1", {477500, 0.214, 0.5, true, 1}},
         {"engine/heated/nu=21.4%/N=477500/threads=all", {477500, 0.214, 0.5, true, 0}},
@@ -155,34 +164,101 @@ void register_all(bool scaling) {
         for (unsigned threads : {1u, 0u}) {
           if (!heated && threads == 0) continue;  // elastic: no batch work to share
           const double len = n >= 2000000u ? 2.0 : 10.0;
-          cases.push_back(
+          out.push_back(
               {fmt_name(heated, n, threads), {n, 0.214, heated ? 0.5 : 1.0, heated, threads, len}});
         }
   }
-  for (const auto& k : cases)
-    benchmark::RegisterBenchmark(k.name.c_str(),
-                                 [c = k.c](benchmark::State& st) { run_case(st, c); })
-        ->Iterations(scaling ? 1 : 2)
-        ->UseManualTime()
-        ->Unit(benchmark::kSecond);
+  return out;
+}
+
+// Google Benchmark's --benchmark_filter (a regular expression; a leading '-' negates it),
+// applied before forking so that unselected cases cost no process.
+bool selected(const std::string& name, const std::string& filter) {
+  if (filter.empty() || filter == "all" || filter == ".") return true;
+  const bool negate = filter[0] == '-';
+  const std::regex re(negate ? filter.substr(1) : filter);
+  return std::regex_search(name, re) != negate;
+}
+
+void register_case(const Named& k, bool scaling) {
+  benchmark::RegisterBenchmark(k.name.c_str(), [c = k.c](benchmark::State& st) { run_case(st, c); })
+      ->Iterations(scaling ? 1 : 2)
+      ->UseManualTime()
+      ->Unit(benchmark::kSecond);
+}
+
+// The machine's speed where the event loop is bound, so that runs on different days (or a
+// loaded and an idle machine) can be compared: the latency of a dependent load into a random
+// 64-byte line of a 32 MB and a 256 MB huge-page array (a random cyclic permutation), per
+// second of this process's CPU time.
+void print_machine_latency() {
+  double ns[2];
+  const size_t sizes[2] = {size_t(32) << 20, size_t(256) << 20};
+  for (int s = 0; s < 2; ++s) {
+    const size_t lines = sizes[s] / 64;
+    struct alignas(64) Line {
+      uint64_t next;
+    };
+    std::vector<Line, detail::HugeAlloc<Line>> a(lines);
+    std::vector<uint32_t> perm(lines);
+    for (size_t k = 0; k < lines; ++k) perm[k] = uint32_t(k);
+    std::mt19937_64 g(1);
+    std::shuffle(perm.begin() + 1, perm.end(), g);
+    for (size_t k = 0; k < lines; ++k) a[perm[k]].next = perm[(k + 1) % lines];
+    const size_t steps = 4000000;
+    uint64_t p = 0;
+    const double t0 = cpu_seconds();
+    for (size_t k = 0; k < steps; ++k) p = a[p].next;
+    ns[s] = (cpu_seconds() - t0) / steps * 1e9;
+    benchmark::DoNotOptimize(p);
+  }
+  std::printf(
+      "[bench_engine] machine: dependent load %.0f ns at 32 MB, %.0f ns at 256 MB (per "
+      "CPU second)\n",
+      ns[0], ns[1]);
 }
 
 }  // namespace
 }  // namespace grangas
 
 int main(int argc, char** argv) {
-  bool scaling = false;
-  for (int k = 1; k < argc; ++k)
-    if (std::string(argv[k]) == "--scaling") {
-      scaling = true;
+  bool scaling = false, calibrate = true;
+  std::string filter;
+  for (int k = 1; k < argc;) {
+    const std::string arg = argv[k];
+    if (arg == "--scaling" || arg == "--no-calibrate") {  // ours: not Google Benchmark's
+      if (arg == "--scaling") scaling = true;
+      if (arg == "--no-calibrate") calibrate = false;
       for (int j = k; j + 1 < argc; ++j) argv[j] = argv[j + 1];
       --argc;
-      break;
+      continue;
     }
-  grangas::register_all(scaling);
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+    if (arg.rfind("--benchmark_filter=", 0) == 0) filter = arg.substr(19);
+    ++k;
+  }
+  if (calibrate) grangas::print_machine_latency();
+  // One case per child process: a case that runs after another in the same process reports a
+  // peak that is too low (the earlier engine's pages are reused), and its memory layout
+  // depends on what ran before it.
+  const auto cases = grangas::cases(scaling);
+  bool failed = false;
+  for (const auto& k : cases) {
+    if (!grangas::selected(k.name, filter)) continue;
+    std::fflush(stdout);
+    const pid_t pid = fork();
+    if (pid < 0) return 1;
+    if (pid == 0) {
+      grangas::register_case(k, scaling);
+      benchmark::Initialize(&argc, argv);
+      if (benchmark::ReportUnrecognizedArguments(argc, argv)) _exit(1);
+      benchmark::RunSpecifiedBenchmarks();
+      benchmark::Shutdown();
+      std::fflush(stdout);
+      _exit(0);
+    }
+    int status = 0;
+    if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+      failed = true;
+  }
+  return failed ? 1 : 0;
 }
