@@ -40,6 +40,9 @@ class Writer {
     for (double x : v) f64(x);
   }
   std::string& bytes() { return out_; }
+  // Large payloads (engine states, checkpoints: ~100 bytes per particle) are reserved once:
+  // growing by doubling would hold up to twice the bytes, and three times while it copies.
+  void reserve(size_t n) { out_.reserve(n); }
 
  private:
   void u64_bytes(uint64_t v, int n) {

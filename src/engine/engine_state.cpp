@@ -53,6 +53,9 @@ EngineStats get_stats(codec::Reader& r, uint32_t version) {
 
 std::string Engine::save_state() const {
   codec::Writer w;
+  const uint32_t cells = grid_.per_side() * grid_.per_side() * grid_.per_side();
+  // Exactly what follows (the header, 8 per TC time, 104 per particle, 4 per cell), at most.
+  w.reserve(1024 + 8 * last_collision_.size() + 104 * size_t(n_) + 4 * size_t(cells));
   w.u32(kMagic);
   w.u32(kVersion);
   w.u32(n_);
@@ -82,7 +85,6 @@ std::string Engine::save_state() const {
     w.u32(e.cross_axis);
     w.i32(e.cross_dir);
   }
-  const uint32_t cells = grid_.per_side() * grid_.per_side() * grid_.per_side();
   for (uint32_t c = 0; c < cells; ++c) w.u32(grid_.head(c));
   return std::move(w.bytes());
 }
@@ -107,7 +109,8 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     in_segment_ = r.boolean("segment flag");
     stats_ = get_stats(r, version);
     if (version >= 2) last_collision_ = r.f64s("TC memory", n_);
-    if (p_.tc_time > 0 && last_collision_.size() != n_) last_collision_.assign(n_, -EventTree::kNever);
+    if (p_.tc_time > 0 && last_collision_.size() != n_)
+      last_collision_.assign(n_, -EventTree::kNever);
     if (!std::isfinite(t_now_) || !std::isfinite(ke_) || !std::isfinite(strength) || strength < 0)
       bad("times or energies not finite");
     if (forcing_ && next_kick_ != double(kick_step_ + 1) * forcing_->interval())

@@ -116,8 +116,14 @@ std::vector<Vec3> get_vecs(Reader& r, const char* what) {
   return v;
 }
 
-std::string payload(const ReplicaState& s) {
+// The payload after `offset` placeholder bytes (where encode_checkpoint puts the header, so
+// that the checkpoint is never copied: at N = 477,500 it is ~75 MB), reserved in one piece.
+std::string payload(const ReplicaState& s, size_t offset) {
   Writer w;
+  w.reserve(offset + s.engine_state.size() + 24 * (s.pos.size() + s.vel.size()) +
+            s.config_toml.size() + s.failure.size() + 8 * s.sampler.pooled_counts.size() +
+            (size_t(1) << 16));
+  w.bytes().append(offset, '\0');
   w.str(s.config_toml);
   w.u32(s.replica);
   w.u32(s.replicas);
@@ -208,14 +214,16 @@ std::string read_file(const fs::path& p) {
 }  // namespace
 
 std::string encode_checkpoint(const ReplicaState& s) {
-  const std::string body = payload(s);
+  std::string out = payload(s, kHeaderBytes);
+  const std::string_view body = std::string_view(out).substr(kHeaderBytes);
   Writer h;
   for (char c : kMagic) h.bytes().push_back(c);
   h.u32(kCheckpointVersion);
   h.u32(kHeaderBytes);
   h.u64(body.size());
   h.u64(codec::fnv1a64(body));
-  return h.bytes() + body;
+  out.replace(0, kHeaderBytes, h.bytes());
+  return out;
 }
 
 ReplicaState decode_checkpoint(std::string_view bytes, const std::string& source) {
