@@ -4,6 +4,7 @@
     cfg = grangas.Config(system={"n_particles": 1000, "restitution": 0.3})
     run = grangas.run(cfg, out="e03")          # the run driver of `grangas run`
     run.summary["sonine"], run.curve("distribution/f").mean
+    grangas.analyze("e03", speed_bin=0.05)     # `grangas analyze`, needs output.snapshots
     grangas.theory.a2_hs(0.3)
 
 The compiled core is grangas._grangas (pybind11, src/python); this package is the layer over it.
@@ -17,9 +18,9 @@ __path__ = pkgutil.extend_path(__path__, __name__)
 from ._core import CollapseError, InputError, __version__  # noqa: E402
 from .config import Config  # noqa: E402
 from .engine import Engine, initial_state  # noqa: E402
-from .runs import Run, load, resume, run  # noqa: E402
+from .runs import Run, analyze, load, resume, run  # noqa: E402
 from .sweep import sweep_table  # noqa: E402
 from . import measure, theory  # noqa: E402
 
-__all__ = ["Config", "Engine", "Run", "InputError", "CollapseError", "initial_state", "load",
-           "measure", "resume", "run", "sweep_table", "theory", "__version__"]
+__all__ = ["Config", "Engine", "Run", "InputError", "CollapseError", "analyze", "initial_state",
+           "load", "measure", "resume", "run", "sweep_table", "theory", "__version__"]

@@ -69,6 +69,12 @@ def read_curve(path, name):
         return _curve(f, _resolve(_walk(f)[0], name))
 
 
+def read_config_text(path):
+    """The resolved configuration (TOML text) that results.h5 stores as /config_toml."""
+    with h5py.File(path, "r") as f:
+        return _text(f["config_toml"][()])
+
+
 def read_scalars(path):
     with h5py.File(path, "r") as f:
         return {n: f[n][()].item() for n in _walk(f)[1] if f[n].dtype.kind in "iufb"}

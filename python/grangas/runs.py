@@ -1,20 +1,22 @@
-"""grangas.run / resume / load and the Run object: one run directory from Python.
+"""grangas.run / resume / analyze / load and the Run object: one run directory from Python.
 
 ``run(config, out=...)`` calls the run driver of ``grangas run`` (same summary.json and
 results.h5 bit for bit for the same config and seed, apart from wall-clock fields). Ctrl-C (or
 "interrupt kernel" in Jupyter) stops it at the next data-set boundary with a checkpoint and
-raises KeyboardInterrupt; ``resume(dir)`` continues it.
+raises KeyboardInterrupt; ``resume(dir)`` continues it. ``analyze(dir, ...)`` re-measures a
+run from its trajectories with ``grangas analyze``'s code (run/analyze.hpp) and returns the Run
+of the analysis directory (results.h5 and summary.json, no config.toml of its own).
 """
 import json
 import warnings
 from pathlib import Path
 
 from ._core import core
-from .config import Config
+from .config import Config, _overrides
 from .progress import make_reporter
 from . import results
 
-__all__ = ["Run", "load", "run", "resume"]
+__all__ = ["Run", "analyze", "load", "run", "resume"]
 
 
 class Run:
@@ -23,15 +25,32 @@ class Run:
     def __init__(self, path, exit_code=0):
         self.path = Path(path)
         self.exit_code = exit_code  # 0, or 3 after an inelastic collapse (partial results)
-        if not (self.path / "config.toml").is_file():
-            raise core.InputError(f"'{self.path}' holds no run (no config.toml)")
+        if not (self.path / "config.toml").is_file() and self.source is None:
+            raise core.InputError(f"'{self.path}' holds no run (no config.toml) and no analysis "
+                                  f"(no summary.json written by grangas analyze)")
 
     def __repr__(self):
         return f"grangas.Run('{self.path}')"
 
     @property
+    def source(self):
+        """For the output of ``analyze``: the run directory it measured (a Path); else None."""
+        try:
+            return Path(json.loads((self.path / "summary.json").read_text())["analysis"]["source"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    @property
     def config(self):
-        return Config(self.path / "config.toml")
+        """The run's Config; for an analysis, the run's with the measure overrides applied."""
+        if (self.path / "config.toml").is_file():
+            return Config(self.path / "config.toml")
+        return Config.from_toml(results.read_config_text(self.results_file))
+
+    def _trajectory(self):
+        """trajectory.h5 of this run, or of the run an analysis measured."""
+        own = self.path / "trajectory.h5"
+        return own if own.is_file() or self.source is None else self.source / "trajectory.h5"
 
     @property
     def summary(self):
@@ -67,23 +86,32 @@ class Run:
     def universe(self, **kwargs):
         """trajectory.h5 as an MDAnalysis Universe (reduced units kept)."""
         from .trajectory import universe
-        return universe(self.path / "trajectory.h5", **kwargs)
+        return universe(self._trajectory(), **kwargs)
 
     def trajectory(self, engine_order=False):
         """[Snapshot] of trajectory.h5 (h5py), in id order; engine_order=True gives the
         particles in the order the run measured them (grangas.measure then repeats its sums)."""
         from .trajectory import read_frames
-        return read_frames(self.path / "trajectory.h5", engine_order)
+        return read_frames(self._trajectory(), engine_order)
 
     def to_gsd(self, path):
         """Writes trajectory.h5 as a GSD file (HOOMD-blue, OVITO) and returns its path."""
         from .trajectory import write_gsd
-        return write_gsd(self.path / "trajectory.h5", path)
+        return write_gsd(self._trajectory(), path)
 
 
 def load(path):
     """The run in directory `path`."""
     return Run(path)
+
+
+def analyze(path, out=None, measure=None, **keys):
+    """Re-measures the run in `path` from its stored snapshots (``grangas analyze``): `measure`
+    (a dict) and keyword arguments are [measure] keys, e.g. ``analyze(d, speed_bin=0.05)``;
+    results go to `out` (default <path>/analysis). Returns the Run of `out`; the same bad input
+    as the CLI raises InputError with its message."""
+    sets = _overrides({"measure": dict(measure or {}) | keys})
+    return Run(core.analyze_run(str(path), "" if out is None else str(out), sets))
 
 
 def _interrupted(out):

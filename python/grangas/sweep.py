@@ -3,10 +3,14 @@ from pathlib import Path
 
 
 def sweep_table(path):
-    """DIR/sweep.csv as a pandas DataFrame, one row per grid point in grid order."""
+    """DIR/sweep.csv as a pandas DataFrame, one row per grid point in grid order: the point's
+    name, its grid values, status, exit_code, error and every number of its summary.json
+    (dotted names). Numbers are read back exactly (the table writes shortest round-trip text)."""
     import pandas as pd
     table = Path(path) / "sweep.csv"
     if not table.is_file():
         from ._core import core
         raise core.InputError(f"'{path}' holds no sweep table (no sweep.csv)")
-    return pd.read_csv(table)
+    # point, status and error stay text (an empty error is "", not NaN).
+    text = {c: str for c in ("point", "status", "error")}
+    return pd.read_csv(table, float_precision="round_trip", converters=text)

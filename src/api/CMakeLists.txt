@@ -26,7 +26,8 @@ set(GRANGAS_PUBLIC_HEADERS
   measure/shell_transform.hpp measure/shells.hpp measure/sonine.hpp
   measure/speed_distribution.hpp measure/stats.hpp measure/tail_fit.hpp measure/thermal.hpp
   measure/velocity_correlation.hpp measure/cooling_observables.hpp
-  run/run.hpp run/equilibrate.hpp run/plan.hpp run/pool.hpp run/replica_state.hpp run/thermo.hpp
+  run/run.hpp run/analyze.hpp run/equilibrate.hpp run/plan.hpp run/pool.hpp
+  run/replica_state.hpp run/thermo.hpp
   dsmc/collide.hpp dsmc/noise.hpp dsmc/plan.hpp dsmc/run_dsmc.hpp dsmc/simulate.hpp
   dsmc/solver.hpp dsmc/ziggurat.hpp
   io/config.hpp
@@ -49,4 +50,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/grangasConfigVersio
                                  COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/grangasConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/grangasConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/GrangasFFTW.cmake
         DESTINATION ${GRANGAS_CMAKE_DIR})

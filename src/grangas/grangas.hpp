@@ -1,6 +1,7 @@
 // grangas/grangas.hpp — the umbrella header of the public C++ API (docs/cpp_api.md): the
 // kinetic theory, the event-driven engine and its initial state, the samplers, the run and DSMC
-// drivers and the config. Link grangas::grangas (find_package(grangas)).
+// drivers, the re-analysis of a run directory (run/analyze.hpp) and the config. Link
+// grangas::grangas (find_package(grangas)).
 #pragma once
 
 #include "core/errors.hpp"
@@ -14,6 +15,7 @@
 #include "forcing/white_noise.hpp"
 #include "io/config.hpp"
 #include "measure/sampler.hpp"
+#include "run/analyze.hpp"
 #include "run/run.hpp"
 #include "theory/enskog.hpp"
 #include "theory/report.hpp"

@@ -22,7 +22,9 @@ target_link_libraries(grangas_io
   PRIVATE tomlplusplus::tomlplusplus)
 # results.h5 writer (owner: results_h5)
 target_include_directories(grangas_io PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(grangas_io PRIVATE ${HDF5_C_HL_LIBRARIES} ${HDF5_C_LIBRARIES})
+# Imported targets, not ${HDF5_C_LIBRARIES}: the installed package then names hdf5::hdf5 and
+# finds it on the consumer's machine (cmake/grangasConfig.cmake.in).
+target_link_libraries(grangas_io PRIVATE hdf5::hdf5_hl hdf5::hdf5)
 # --- trajectories (owner: h5md): H5MD writer/reader, extended XYZ / LAMMPS dumps, the run's output ---
 target_sources(grangas_io PRIVATE h5md.cpp h5md_reader.cpp h5_ids.cpp xyz_dump.cpp
                                   initial_state_file.cpp final_state.cpp

@@ -83,12 +83,15 @@ std::string lammps_frame(const Snapshot& snap, int64_t step) {
   fmt::memory_buffer out;
   fmt::format_to(std::back_inserter(out),
                  "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}\nITEM: BOX BOUNDS pp pp pp\n"
-                 "0 {}\n0 {}\n0 {}\nITEM: ATOMS id type x y z vx vy vz radius\n",
+                 "0 {}\n0 {}\n0 {}\nITEM: ATOMS id type x y z vx vy vz radius v_time\n",
                  step, snap.pos.size(), L, L, L);
+  // radius sigma / 2: OVITO draws the spheres to size; v_time: the frame's time (a column, as
+  // `dump custom ... v_time` writes it: an ITEM: TIME block breaks MDAnalysis 2.4, see above).
+  const std::string last = fmt::format(" 0.5 {}", snap.time);
   for (std::size_t i : id_order(snap.id, snap.pos.size())) {
     const uint64_t id = snap.id.empty() ? i : snap.id[i];
     fmt::format_to(std::back_inserter(out), "{} 1 ", id + 1);  // LAMMPS ids are 1-based
-    put_row(out, snap, i, "", " 0.5");  // radius sigma / 2: OVITO draws the spheres to size
+    put_row(out, snap, i, "", last);
   }
   return fmt::to_string(out);
 }

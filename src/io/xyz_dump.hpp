@@ -7,11 +7,15 @@
 //   pbc="T T T"
 //   X x y z 1 px py pz                                           (N rows)
 // ASE knows `momenta` and `masses` (not `velo`): with m = 1, get_velocities() returns v.
-// LAMMPS dump, per frame (the 9 header lines MDAnalysis' DumpReader expects: no ITEM: TIME):
+// LAMMPS dump, per frame (the 9 header lines MDAnalysis' DumpReader expects):
 //   ITEM: TIMESTEP / step / ITEM: NUMBER OF ATOMS / N / ITEM: BOX BOUNDS pp pp pp / 0 L (x3)
-//   ITEM: ATOMS id type x y z vx vy vz radius / id+1 1 x y z vx vy vz 0.5   (N rows)
-// LAMMPS ids are 1-based, so the dump's id is the grangas id + 1. Numbers are written as the
-// shortest text that reads back to the same double. Units are reduced (sigma = m = 1).
+//   ITEM: ATOMS id type x y z vx vy vz radius v_time / id+1 1 x y z vx vy vz 0.5 t   (N rows)
+// The time rides in the per-atom column v_time (what LAMMPS writes for `variable time atom
+// time` in `dump custom`), not in an ITEM: TIME block: MDAnalysis 2.4 reads a frame as exactly
+// N + 9 lines with the step (an integer) on line 2, so any header block breaks it, and the
+// header has no other place for a real number (docs/formats.md). LAMMPS ids are 1-based, so
+// the dump's id is the grangas id + 1. Numbers are written as the shortest text that reads
+// back to the same double. Units are reduced (sigma = m = 1).
 #pragma once
 #include <cstdint>
 #include <filesystem>

@@ -1,6 +1,6 @@
 # grangas_measure: samplers of the data sets (speed distribution, Sonine coefficients, tail
 # exponent, velocity correlations) and their accumulation; see docs/measurements.md.
-find_library(GRANGAS_FFTW3_THREADS fftw3_threads REQUIRED)
+include(${PROJECT_SOURCE_DIR}/cmake/GrangasFFTW.cmake)  # PkgConfig::FFTW3, grangas::fftw3_threads
 find_package(Threads REQUIRED)
 add_library(grangas_measure
   thermal.cpp
@@ -21,6 +21,6 @@ add_library(grangas_measure
 )
 target_link_libraries(grangas_measure
   PUBLIC grangas_core nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt ${GRANGAS_FFTW3_THREADS} PkgConfig::FFTW3 Threads::Threads
+  PRIVATE fmt::fmt grangas::fftw3_threads PkgConfig::FFTW3 Threads::Threads
 )
 target_include_directories(grangas_measure PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)

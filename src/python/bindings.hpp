@@ -5,7 +5,9 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
+#include <initializer_list>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -27,5 +29,8 @@ std::vector<Vec3> to_vec3(const py::array_t<double, py::array::c_style | py::arr
 py::array_t<double> from_vec3(const std::vector<Vec3>& v);
 // A vector as a new 1-D float64 array.
 py::array_t<double> from_vector(const std::vector<double>& v);
+// A dict of (name, value) pairs: how a C++ result struct reaches Python, one call per struct.
+using Item = std::pair<const char*, py::object>;
+py::dict make_dict(std::initializer_list<Item> items);
 
 }  // namespace grangas::python

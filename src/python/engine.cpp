@@ -35,19 +35,17 @@ Engine make_engine(const std::string& toml_text, const Array& pos, const Array& 
 }
 
 py::dict stats_dict(const EngineStats& s) {
-  py::dict d;
-  d["collisions"] = s.collisions;
-  d["guarded_collisions"] = s.guarded_collisions;
-  d["cell_crossings"] = s.cell_crossings;
-  d["stale_events"] = s.stale_events;
-  d["kicks"] = s.kicks;
-  d["kick_events"] = s.kick_events;
-  d["rebuilds"] = s.rebuilds;
-  d["injected_energy"] = s.injected_energy;
-  d["dissipated_energy"] = s.dissipated_energy;
-  d["virial"] = s.virial;
-  d["ke_integral"] = s.ke_integral;
-  return d;
+  return make_dict({{"collisions", py::cast(s.collisions)},
+                    {"guarded_collisions", py::cast(s.guarded_collisions)},
+                    {"cell_crossings", py::cast(s.cell_crossings)},
+                    {"stale_events", py::cast(s.stale_events)},
+                    {"kicks", py::cast(s.kicks)},
+                    {"kick_events", py::cast(s.kick_events)},
+                    {"rebuilds", py::cast(s.rebuilds)},
+                    {"injected_energy", py::cast(s.injected_energy)},
+                    {"dissipated_energy", py::cast(s.dissipated_energy)},
+                    {"virial", py::cast(s.virial)},
+                    {"ke_integral", py::cast(s.ke_integral)}});
 }
 
 // positions, velocities in id order, ids, time
@@ -64,24 +62,22 @@ py::tuple snapshot_tuple(const Engine& e) {
 }
 
 py::dict plan_dict(const RunPlan& p) {
-  py::dict d;
-  d["n_particles"] = p.n;
-  d["box_length"] = p.box_length;
-  d["volume_fraction"] = p.volume_fraction;
-  d["restitution"] = p.restitution;
-  d["temperature"] = p.temperature;
-  d["strength"] = p.strength;
-  d["forced"] = p.forced;
-  d["refine"] = p.refine;
-  d["a2_hs"] = p.a2_hs;
-  d["collision_time"] = p.collision_time;
-  d["mean_kick_interval"] = p.mean_kick_interval;
-  d["kick_interval"] = p.kick_interval;
-  d["kicked"] = p.kicked;
-  d["equilibration_time"] = p.equilibration_time;
-  d["data_set_interval"] = p.data_set_interval;
-  d["note"] = p.note;
-  return d;
+  return make_dict({{"n_particles", py::cast(p.n)},
+                    {"box_length", py::cast(p.box_length)},
+                    {"volume_fraction", py::cast(p.volume_fraction)},
+                    {"restitution", py::cast(p.restitution)},
+                    {"temperature", py::cast(p.temperature)},
+                    {"strength", py::cast(p.strength)},
+                    {"forced", py::cast(p.forced)},
+                    {"refine", py::cast(p.refine)},
+                    {"a2_hs", py::cast(p.a2_hs)},
+                    {"collision_time", py::cast(p.collision_time)},
+                    {"mean_kick_interval", py::cast(p.mean_kick_interval)},
+                    {"kick_interval", py::cast(p.kick_interval)},
+                    {"kicked", py::cast(p.kicked)},
+                    {"equilibration_time", py::cast(p.equilibration_time)},
+                    {"data_set_interval", py::cast(p.data_set_interval)},
+                    {"note", py::cast(p.note)}});
 }
 
 }  // namespace

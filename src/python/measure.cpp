@@ -26,25 +26,21 @@ py::dict speed_distribution(const Array& velocities, double speed_bin, double sp
   const ms::SpeedBins bins(speed_bin, speed_max);
   const ms::SpeedHistogram h = ms::histogram_speeds(c2_of(velocities), bins);
   const ms::SpeedCurves s = ms::speed_curves(h, bins);
-  py::dict d;
-  d["c"] = from_vector(bins.centres());
-  d["c_edges"] = from_vector(bins.edges());
-  d["f"] = from_vector(s.f);
-  d["g"] = from_vector(s.g);
-  d["f_tilde"] = from_vector(s.f_tilde);
-  d["counts"] = from_vector(h.counts);
-  d["total"] = h.total;
-  d["overflow"] = h.overflow;
-  return d;
+  return make_dict({{"c", from_vector(bins.centres())},
+                    {"c_edges", from_vector(bins.edges())},
+                    {"f", from_vector(s.f)},
+                    {"g", from_vector(s.g)},
+                    {"f_tilde", from_vector(s.f_tilde)},
+                    {"counts", from_vector(h.counts)},
+                    {"total", py::cast(h.total)},
+                    {"overflow", py::cast(h.overflow)}});
 }
 
 py::dict sonine(const Array& velocities, int order) {
   const ms::SonineEstimate e = ms::sonine_coefficients(c2_of(velocities), order);
-  py::dict d;
-  d["orthogonality"] = from_vector(e.orthogonality);
-  d["recursion"] = from_vector(e.recursion);
-  d["moments"] = from_vector(e.moments);
-  return d;
+  return make_dict({{"orthogonality", from_vector(e.orthogonality)},
+                    {"recursion", from_vector(e.recursion)},
+                    {"moments", from_vector(e.moments)}});
 }
 
 py::dict correlation(const Array& positions, const Array& velocities, double box_length,
@@ -61,15 +57,13 @@ py::dict correlation(const Array& positions, const Array& velocities, double box
     py::gil_scoped_release nogil;
     c = pass.compute(pos, vel, th.temperature);
   }
-  py::dict d;
-  d["r"] = from_vector(pass.shells().centres(pass.shells().n));
-  d["r_exact"] = from_vector(pass.shells().centres(pass.exact_shells()));
-  d["parallel"] = from_vector(c.parallel);
-  d["g"] = from_vector(c.g);
-  d["pre"] = from_vector(c.pre);
-  d["post"] = from_vector(c.post);
-  d["pre_fraction"] = from_vector(c.pre_fraction);
-  return d;
+  return make_dict({{"r", from_vector(pass.shells().centres(pass.shells().n))},
+                    {"r_exact", from_vector(pass.shells().centres(pass.exact_shells()))},
+                    {"parallel", from_vector(c.parallel)},
+                    {"g", from_vector(c.g)},
+                    {"pre", from_vector(c.pre)},
+                    {"post", from_vector(c.post)},
+                    {"pre_fraction", from_vector(c.pre_fraction)}});
 }
 
 }  // namespace

@@ -36,6 +36,12 @@ py::array_t<double> from_vector(const std::vector<double>& v) {
   return a;
 }
 
+py::dict make_dict(std::initializer_list<Item> items) {
+  py::dict d;
+  for (const auto& [name, value] : items) d[name] = value;
+  return d;
+}
+
 }  // namespace grangas::python
 
 PYBIND11_MODULE(_grangas, m) {

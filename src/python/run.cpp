@@ -1,5 +1,6 @@
 // python/run.cpp — grangas.run / grangas.resume: the run driver of `grangas run` (run/run.hpp),
-// so the outputs are those of the CLI for the same config and seed.
+// so the outputs are those of the CLI for the same config and seed; and grangas.analyze, the
+// analyze_run of `grangas analyze` (run/analyze.hpp).
 //
 // The run goes on a worker thread with the GIL released; the calling (main) thread wakes every
 // 0.1 s to forward progress to the Python callback and to look for Ctrl-C with
@@ -10,6 +11,7 @@
 #include "run/run.hpp"
 
 #include <pybind11/functional.h>
+#include <pybind11/stl.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -23,6 +25,7 @@
 #include "cli/out_dir.hpp"
 #include "io/config.hpp"
 #include "python/bindings.hpp"
+#include "run/analyze.hpp"
 #include "run/stop.hpp"
 
 namespace grangas::python {
@@ -148,6 +151,23 @@ void bind_run(py::module_& m) {
       },
       py::arg("dir"), py::arg("callback") = py::none(), py::arg("threads") = 0,
       "resume_simulation of run/run.hpp; returns (exit code, interrupted by Ctrl-C)");
+  m.def(
+      "analyze_run",
+      [](const std::string& dir, const std::string& out, const std::vector<std::string>& sets) {
+        AnalyzeOptions o;
+        o.out_dir = out;
+        o.overrides = sets;
+        o.quiet = true;
+        AnalyzeResult r;
+        {
+          py::gil_scoped_release nogil;  // seconds of sampling; InputError crosses as usual
+          r = analyze_run(dir, o);
+        }
+        return r.out_dir.string();
+      },
+      py::arg("dir"), py::arg("out") = std::string(),
+      py::arg("overrides") = std::vector<std::string>{},
+      "analyze_run of run/analyze.hpp (`grangas analyze`); returns the output directory");
 }
 
 }  // namespace grangas::python

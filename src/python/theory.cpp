@@ -16,11 +16,8 @@ namespace grangas::python {
 namespace {
 
 py::dict two_term(const theory::SonineTwoTerm& s) {
-  py::dict d;
-  d["a2"] = s.a2;
-  d["a3"] = s.a3;
-  d["converged"] = s.converged;
-  return d;
+  return make_dict(
+      {{"a2", py::cast(s.a2)}, {"a3", py::cast(s.a3)}, {"converged", py::cast(s.converged)}});
 }
 
 }  // namespace

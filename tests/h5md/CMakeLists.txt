@@ -7,7 +7,7 @@ target_include_directories(test_h5md PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLU
 
 grangas_add_test(test_analyze
   SOURCES test_analyze.cpp
-  LIBS grangas_io grangas_measure ${HDF5_C_LIBRARIES})
+  LIBS grangas_run grangas_io grangas_measure ${HDF5_C_LIBRARIES})
 target_include_directories(test_analyze PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(test_analyze PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
 add_dependencies(test_analyze grangas)

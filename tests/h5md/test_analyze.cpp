@@ -2,6 +2,8 @@
 // trajectory.h5 of synthetic frames): it reproduces a Sampler fed the same frames directly, bit
 // for bit; it honours --set measure.speed_bin; it keeps the run's own summary fields; it refuses
 // non-measure keys and directories without a trajectory with exit code 2, touching nothing.
+// The library call (run/analyze.hpp's analyze_run) writes what the command writes and throws
+// the InputError whose text the command prints.
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -14,11 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
 #include "h5md/trajectory_fixture.hpp"
 #include "io/config.hpp"
 #include "io/h5_file.hpp"
 #include "io/h5md.hpp"
 #include "measure/sampler.hpp"
+#include "run/analyze.hpp"
 
 namespace grangas {
 namespace {
@@ -187,6 +191,49 @@ TEST_F(Analyze, ExplainsAMissingTrajectory) {
   EXPECT_EQ(grangas({"analyze", (dir_ / "nowhere").string()}, &err), 2);
   EXPECT_NE(err.find("not a directory"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(run_ / "analysis"));
+}
+
+TEST_F(Analyze, TheLibraryCallWritesWhatTheCommandWrites) {
+  const std::vector<std::string> sets = {"measure.speed_bin=0.2", "measure.sonine_order=6"};
+  AnalyzeOptions o;
+  o.out_dir = dir_ / "lib";
+  o.overrides = sets;
+  o.quiet = true;
+  const AnalyzeResult r = analyze_run(run_, o);
+  EXPECT_EQ(r.out_dir, dir_ / "lib");
+  EXPECT_EQ(r.frames, kFrames);
+  ASSERT_EQ(r.trajectories.size(), 1u);
+  EXPECT_EQ(r.trajectories[0], fs::absolute(run_ / "trajectory.h5").lexically_normal());
+  ASSERT_EQ(grangas({"analyze", run_.string(), "-q", "--out", (dir_ / "cli").string(), "--set",
+                     sets[0], "--set", sets[1]}),
+            0);
+  // The same summary byte for byte (it names the same source and trajectories), and the same
+  // numbers in results.h5.
+  EXPECT_EQ(slurp(dir_ / "lib" / "summary.json"), slurp(dir_ / "cli" / "summary.json"));
+  const hid_t a = H5Fopen((dir_ / "lib" / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t b = H5Fopen((dir_ / "cli" / "results.h5").c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(a, 0);
+  ASSERT_GE(b, 0);
+  for (const char* d : {"distribution/c", "distribution/f/mean", "distribution/f/per_set",
+                        "sonine/orthogonality/per_set"})
+    EXPECT_EQ(h5::read_f64(a, d), h5::read_f64(b, d)) << d;
+  H5Fclose(a);
+  H5Fclose(b);
+  // Bad input: the InputError the command prints after "grangas: error: ", nothing written.
+  o.out_dir = dir_ / "refused";
+  o.overrides = {"system.restitution=0.9"};
+  std::string err;
+  EXPECT_EQ(
+      grangas({"analyze", run_.string(), "--out", o.out_dir.string(), "--set", o.overrides[0]},
+              &err),
+      2);
+  try {
+    analyze_run(run_, o);
+    ADD_FAILURE() << "analyze_run accepted system.restitution";
+  } catch (const InputError& e) {
+    EXPECT_EQ(err, std::string("grangas: error: ") + e.what() + "\n");
+  }
+  EXPECT_FALSE(fs::exists(o.out_dir));
 }
 
 }  // namespace

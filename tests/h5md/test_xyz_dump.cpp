@@ -87,18 +87,19 @@ TEST(LammpsDump, FrameLayoutOneBasedIds) {
                                          "0 4",
                                          "0 4",
                                          "0 4",
-                                         "ITEM: ATOMS id type x y z vx vy vz radius"};
+                                         "ITEM: ATOMS id type x y z vx vy vz radius v_time"};
   for (std::size_t k = 0; k < head.size(); ++k) EXPECT_EQ(l[k], head[k]);
   for (std::size_t i = 0; i < 12; ++i) {
     const std::vector<double> v = numbers(l[9 + i], 0);
-    ASSERT_EQ(v.size(), 9u);
+    ASSERT_EQ(v.size(), 10u);
     EXPECT_EQ(v[0], double(sorted.id[i] + 1));
     EXPECT_EQ(v[1], 1.0);
     for (int a = 0; a < 3; ++a) {
       EXPECT_EQ(v[2 + a], sorted.pos[i][a]);
       EXPECT_EQ(v[5 + a], sorted.vel[i][a]);
     }
-    EXPECT_EQ(v[8], 0.5);  // radius
+    EXPECT_EQ(v[8], 0.5);     // radius
+    EXPECT_EQ(v[9], s.time);  // the frame's time, exactly
   }
 }
 

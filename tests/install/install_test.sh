@@ -1,11 +1,17 @@
 #!/usr/bin/env bash
-# tests/install/install_test.sh BUILD_DIR — installs the build into a temporary prefix and, from a
-# directory outside the source tree, runs the installed `grangas run` on a tiny config and
-# `grangas figures` on its output, then builds and runs a consumer project (tests/install/consumer)
-# against the installed CMake package grangas::grangas. Other checks of the installed tree (e.g. `import grangas`)
-# can be appended below; $PREFIX and $WORK are the prefix and the scratch directory.
+# tests/install/install_test.sh BUILD_DIR [PYTHON PYTHON_DIR] — installs the build into a
+# temporary prefix and, from a directory outside the source tree, runs the installed `grangas run`
+# on a tiny config and `grangas figures` on its output; with PYTHON (the interpreter CMake found)
+# and PYTHON_DIR (GRANGAS_PYTHON_INSTALL_DIR, relative to the prefix) imports the installed
+# package grangas from PREFIX/PYTHON_DIR only and runs, analyzes and compares a small run; then
+# builds and runs a consumer project (tests/install/consumer) against the installed CMake package
+# grangas::grangas, after checking that the package names no absolute path of this machine.
+# Other checks of the installed tree can be appended; $PREFIX and $WORK are the prefix and the
+# scratch directory.
 set -euo pipefail
 BUILD=$(cd "$1" && pwd)
+PY=${2:-}
+PYDIR=${3:-}
 WORK=$(mktemp -d /tmp/grangas-install-test.XXXXXX)
 trap 'rm -rf "$WORK"' EXIT
 PREFIX=$WORK/prefix
@@ -21,6 +27,43 @@ test -f run/summary.json && test -f run/results.h5
 MPLBACKEND=Agg "$PREFIX/bin/grangas" figures run --out figs > figures.log 2>&1 || {
   cat figures.log; exit 1; }
 ls figs | grep -q . || { echo "no figures written"; exit 1; }
+# The Python package, from the prefix alone: PYTHONPATH names only PREFIX/PYDIR, the working
+# directory is outside both trees, and grangas and its compiled core must come from the prefix.
+if [ -n "$PY" ]; then
+  test -f "$PREFIX/$PYDIR/grangas/__init__.py"
+  ls "$PREFIX/$PYDIR"/grangas/_grangas*.so > /dev/null
+  env -u PYTHONHOME PYTHONPATH="$PREFIX/$PYDIR" PYTHONNOUSERSITE=1 PYTHONDONTWRITEBYTECODE=1 \
+    PREFIX="$PREFIX" GRANGAS="$PREFIX/bin/grangas" "$PY" - > python.log 2>&1 <<'PYEOF' || {
+import json, os, subprocess
+import grangas
+prefix = os.path.realpath(os.environ["PREFIX"]) + os.sep
+for f in [grangas.__file__, grangas._grangas.__file__, *grangas.__path__]:
+    assert os.path.realpath(f).startswith(prefix), f"{f} is not under {prefix}"
+print("grangas", grangas.__version__, "from", grangas.__file__)
+cfg = grangas.Config(system={"n_particles": 256}, output={"snapshots": True},
+                     run={"data_sets": 3, "equilibration": 5, "data_set_interval": 5, "seed": 3},
+                     measure={"threads": 1})
+r = grangas.run(cfg, out="pyrun", progress=False)
+assert r.summary["n_particles"] == 256 and r.summary["data_sets"] == 3, r.summary
+# The installed CLI on the same config gives the same physics (wall-clock fields aside).
+subprocess.run([os.environ["GRANGAS"], "run", "pyrun/config.toml", "--out", "clirun", "-q"],
+               check=True)
+cli = json.loads(open("clirun/summary.json").read())
+for key in ("sonine", "temperature", "collision_frequency", "pressure"):
+    assert r.summary[key] == cli[key], key
+a = grangas.analyze("pyrun", out="pyrun-analysis", speed_bin=0.2)
+assert a.summary["analysis"]["frames"] == 3 and a.config["measure.speed_bin"] == 0.2
+print("a2 =", r.summary["sonine"]["a2"]["mean"], "theory",
+      grangas.theory.a2_hs(r.config["system.restitution"]))
+PYEOF
+    cat python.log; exit 1; }
+  cat python.log
+fi
+# The CMake package names imported targets, never a library by its absolute path (relocatable).
+if grep -nE '(^|[[:space:]";:<>])/[^[:space:]";<>]*\.(so|a)([^[:alnum:]_.]|$)' \
+     "$PREFIX"/lib/cmake/grangas/*.cmake; then
+  echo "the installed CMake package records absolute library paths"; exit 1
+fi
 # The C++ API: a consumer project finds the installed CMake package and links grangas::grangas.
 test -f "$PREFIX/include/grangas/grangas.hpp" && test -f "$PREFIX/lib/cmake/grangas/grangasConfig.cmake"
 test ! -e "$PREFIX/include/io/h5_file.hpp"   # private headers stay private
@@ -30,6 +73,8 @@ for h in $(cd "$PREFIX/include" && find . -name '*.hpp'); do
     test -f "$PREFIX/include/$inc" || { echo "$h includes $inc, which is not installed"; exit 1; }
   done
 done
+# Relocatable: the consumer is built against the prefix moved elsewhere after installing.
+mv "$PREFIX" "$WORK/moved" && PREFIX=$WORK/moved
 SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/consumer
 cmake -S "$SRC" -B consumer -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_BUILD_TYPE=Release \
   > consumer.log 2>&1 && cmake --build consumer >> consumer.log 2>&1 || { cat consumer.log; exit 1; }

@@ -6,6 +6,8 @@ comparison with the CLI is cheap enough for CI.
 import os
 import subprocess
 
+import h5py
+import numpy as np
 import pytest
 
 import grangas
@@ -49,3 +51,17 @@ def strip_wall_clock(obj):
     if isinstance(obj, list):
         return [strip_wall_clock(v) for v in obj]
     return obj
+
+
+def same_results(a, b):
+    """Every dataset of results.h5 equal bit for bit (NaN = NaN), wall-clock attrs aside."""
+    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
+        names = []
+        fa.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
+        for n in names:
+            x, y = fa[n][()], fb[n][()]
+            if isinstance(x, np.ndarray) and x.dtype.kind == "f":
+                assert np.array_equal(x, y, equal_nan=True), n
+            elif n != "config_toml":
+                assert np.all(x == y), n
+        return len(names)

@@ -1,6 +1,6 @@
 """The run's files open with the ecosystem's readers and their defaults (docs/formats.md):
-ASE (extended XYZ velocities), MDAnalysis (H5MD via Run.universe, LAMMPS dump by extension),
-h5py (H5MD author), xarray (results.h5), gsd (Run.to_gsd)."""
+ASE (extended XYZ velocities), MDAnalysis (H5MD via Run.universe, LAMMPS dump by extension; the
+dump's time and radius columns), h5py (H5MD author), xarray (results.h5), gsd (Run.to_gsd)."""
 import os
 import pwd
 import warnings
@@ -49,7 +49,49 @@ def test_mdanalysis_defaults(run):
         assert np.allclose(ts.positions, fr.positions, atol=1e-4)
         assert np.allclose(ts.velocities, fr.velocities, atol=1e-5)
     head = (run.path / "trajectory.lammpsdump").read_text().splitlines()[8]
-    assert head == "ITEM: ATOMS id type x y z vx vy vz radius"
+    assert head == "ITEM: ATOMS id type x y z vx vy vz radius v_time"
+
+
+def lammps_frames(path):
+    """The dump read as LAMMPS' read_dump and OVITO do: ITEM blocks by name, columns by label."""
+    lines, frames = path.read_text().splitlines(), []
+    i = 0
+    while i < len(lines):
+        assert lines[i] == "ITEM: TIMESTEP", lines[i]
+        n = int(lines[i + 3])
+        cols = lines[i + 8].split()[2:]
+        rows = np.array([[float(x) for x in r.split()] for r in lines[i + 9:i + 9 + n]])
+        frames.append((int(lines[i + 1]), {c: rows[:, k] for k, c in enumerate(cols)}))
+        i += 9 + n
+    return frames
+
+
+def test_lammps_dump_carries_time_and_radius(run):
+    want = run.trajectory()
+    frames = lammps_frames(run.path / "trajectory.lammpsdump")
+    assert [step for step, _ in frames] == [0, 1, 2]
+    for (_, cols), fr in zip(frames, want):
+        assert np.all(cols["v_time"] == fr.time)  # exact: shortest round-trip text
+        assert np.all(cols["radius"] == 0.5)
+        assert np.array_equal(cols["id"] - 1, np.arange(256))
+        assert np.array_equal(np.column_stack([cols["vx"], cols["vy"], cols["vz"]]),
+                              fr.velocities)
+    assert len({fr.time for fr in want}) == 3  # three different times, so the test can fail
+
+
+def test_lammps_time_block_breaks_mdanalysis_24(run, tmp_path):
+    """The evidence behind the v_time column (docs/formats.md): LAMMPS' `dump_modify time yes`
+    layout, ITEM: TIME / t before each ITEM: TIMESTEP, fails in MDAnalysis 2.4's DumpReader."""
+    import MDAnalysis as mda
+    if not mda.__version__.startswith("2.4"):
+        pytest.skip(f"MDAnalysis {mda.__version__}: the check is about Debian 12's 2.4")
+    text = (run.path / "trajectory.lammpsdump").read_text()
+    with_block = text.replace("ITEM: TIMESTEP\n", "ITEM: TIME\n1.5\nITEM: TIMESTEP\n")
+    (tmp_path / "t.lammpsdump").write_text(with_block)
+    with pytest.raises(ValueError):
+        u = mda.Universe(str(tmp_path / "t.lammpsdump"))
+        for _ in u.trajectory:
+            pass
 
 
 def test_h5md_author_is_the_user(run):

@@ -11,30 +11,15 @@ import subprocess
 import sys
 import textwrap
 
-import h5py
 import numpy as np
 import pytest
 
 import grangas
-from conftest import TINY, cli, strip_wall_clock
+from conftest import TINY, cli, same_results, strip_wall_clock
 
 
 def summary(path):
     return strip_wall_clock(json.loads((path / "summary.json").read_text()))
-
-
-def same_results(a, b):
-    """Every dataset of results.h5 equal bit for bit (NaN = NaN), wall-clock attrs aside."""
-    with h5py.File(a, "r") as fa, h5py.File(b, "r") as fb:
-        names = []
-        fa.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
-        for n in names:
-            x, y = fa[n][()], fb[n][()]
-            if isinstance(x, np.ndarray) and x.dtype.kind == "f":
-                assert np.array_equal(x, y, equal_nan=True), n
-            elif n != "config_toml":
-                assert np.all(x == y), n
-        return len(names)
 
 
 def test_run_matches_cli(exe, tiny, tmp_path):
