@@ -8,6 +8,7 @@ run from its trajectories with ``grangas analyze``'s code (run/analyze.hpp) and 
 of the analysis directory (results.h5 and summary.json, no config.toml of its own).
 """
 import json
+import signal
 import warnings
 from pathlib import Path
 
@@ -24,7 +25,7 @@ class Run:
 
     def __init__(self, path, exit_code=0):
         self.path = Path(path)
-        self.exit_code = exit_code  # 0, or 3 after an inelastic collapse (partial results)
+        self.exit_code = exit_code  # EXIT_OK, or EXIT_COLLAPSE (3): partial results
         if not (self.path / "config.toml").is_file() and self.source is None:
             raise core.InputError(f"'{self.path}' holds no run (no config.toml) and no analysis "
                                   f"(no summary.json written by grangas analyze)")
@@ -129,16 +130,16 @@ def _drive(out, call, progress):
         raise _interrupted(out) from None
     finally:
         close()
-    if interrupted or rc == 130:
+    if interrupted or rc == core.EXIT_SIGNAL_BASE + signal.SIGINT:
         raise _interrupted(out)
     return rc
 
 
 def _finish(out, rc):
-    if rc == 3:
+    if rc == core.EXIT_COLLAPSE:
         warnings.warn(f"'{out}': inelastic collapse the guard could not stop; what was "
                       f"measured is kept (summary.json)", RuntimeWarning, stacklevel=3)
-    elif rc != 0:
+    elif rc != core.EXIT_OK:
         raise RuntimeError(f"run in '{out}' stopped with exit code {rc}")
     return Run(out, rc)
 

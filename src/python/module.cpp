@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "core/exit_codes.hpp"
 #include "python/bindings.hpp"
 
 namespace grangas::python {
@@ -48,6 +49,12 @@ PYBIND11_MODULE(_grangas, m) {
   namespace gp = grangas::python;
   m.doc() = "compiled core of grangas (use the package `grangas`, docs/python.md)";
   m.attr("__version__") = GRANGAS_VERSION;
+  // The exit codes of core/exit_codes.hpp, so the Python layer spells none of them.
+  m.attr("EXIT_OK") = grangas::kExitOk;
+  m.attr("EXIT_FAILURE") = grangas::kExitFailure;
+  m.attr("EXIT_INPUT_ERROR") = grangas::kExitInputError;
+  m.attr("EXIT_COLLAPSE") = grangas::kExitCollapse;
+  m.attr("EXIT_SIGNAL_BASE") = grangas::kExitSignalBase;
   static pybind11::exception<grangas::InputError> input_error(m, "InputError", PyExc_ValueError);
   static pybind11::exception<grangas::CollapseError> collapse_error(m, "CollapseError",
                                                                     PyExc_RuntimeError);
