@@ -79,4 +79,8 @@ SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/consumer
 cmake -S "$SRC" -B consumer -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_BUILD_TYPE=Release \
   > consumer.log 2>&1 && cmake --build consumer >> consumer.log 2>&1 || { cat consumer.log; exit 1; }
 ./consumer/consumer
+if [ -n "$PY" ]; then   # the Python run above wrote snapshots: analyze them from C++ too
+  ./consumer/consumer pyrun cpp-analysis
+  cmp cpp-analysis/summary.json pyrun-analysis/summary.json   # same call, same bytes
+fi
 echo "install test: ok ($PREFIX)"

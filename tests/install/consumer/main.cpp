@@ -1,12 +1,23 @@
 // consumer/main.cpp — uses the installed API: the Enskog collision frequency (paper Eq. 9's
-// omega_E) and a small elastic Engine whose measured collision rate must match it.
+// omega_E) and a small elastic Engine whose measured collision rate must match it; with
+// arguments RUN_DIR OUT_DIR, also analyze_run (run/analyze.hpp) on a run with snapshots.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "grangas/grangas.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   using namespace grangas;
+  if (argc == 3) {
+    AnalyzeOptions o;
+    o.out_dir = argv[2];
+    o.overrides = {"measure.speed_bin=0.2"};
+    o.quiet = true;
+    const AnalyzeResult r = analyze_run(argv[1], o);
+    std::printf("analyze_run: %zu frames into %s\n", r.frames, r.out_dir.c_str());
+    if (r.frames == 0 || !std::filesystem::exists(r.out_dir / "summary.json")) return 1;
+  }
   const uint32_t n = 256;
   const double nu = 0.2, temp = 1.0, t_end = 10.0;
   EngineParams p;
