@@ -48,10 +48,20 @@ class Run:
             return Config(self.path / "config.toml")
         return Config.from_toml(results.read_config_text(self.results_file))
 
-    def _trajectory(self):
-        """trajectory.h5 of this run, or of the run an analysis measured."""
-        own = self.path / "trajectory.h5"
-        return own if own.is_file() or self.source is None else self.source / "trajectory.h5"
+    def _trajectory(self, replica=None):
+        """trajectory.h5 of this run (of the run an analysis measured); with run.replicas = R > 1
+        that of replica `replica` (default 0), DIR/replica-k/trajectory.h5."""
+        base = self.path if (self.path / "config.toml").is_file() else self.source
+        replicas = self.config["run.replicas"]
+        k = 0 if replica is None else int(replica)
+        if not 0 <= k < replicas:
+            raise core.InputError(f"replica = {k}: the run in '{base}' has replicas 0 to "
+                                  f"{replicas - 1}")
+        path = base / (f"replica-{k}" if replicas > 1 else "") / "trajectory.h5"
+        if not path.is_file():
+            raise core.InputError(f"'{base}' holds no {path.relative_to(base)} (run with "
+                                  f"output.snapshots = true)")
+        return path
 
     @property
     def summary(self):
@@ -84,21 +94,22 @@ class Run:
         """One row per data set: time, temperature, ... (the per-data-set scalars)."""
         return results.per_set_frame(self.results_file)
 
-    def universe(self, **kwargs):
-        """trajectory.h5 as an MDAnalysis Universe (reduced units kept)."""
+    def universe(self, replica=None, **kwargs):
+        """trajectory.h5 as an MDAnalysis Universe (reduced units kept); `replica` picks one of
+        a run with run.replicas > 1 (default 0)."""
         from .trajectory import universe
-        return universe(self._trajectory(), **kwargs)
+        return universe(self._trajectory(replica), **kwargs)
 
-    def trajectory(self, engine_order=False):
+    def trajectory(self, engine_order=False, replica=None):
         """[Snapshot] of trajectory.h5 (h5py), in id order; engine_order=True gives the
         particles in the order the run measured them (grangas.measure then repeats its sums)."""
         from .trajectory import read_frames
-        return read_frames(self._trajectory(), engine_order)
+        return read_frames(self._trajectory(replica), engine_order)
 
-    def to_gsd(self, path):
+    def to_gsd(self, path, replica=None):
         """Writes trajectory.h5 as a GSD file (HOOMD-blue, OVITO) and returns its path."""
         from .trajectory import write_gsd
-        return write_gsd(self._trajectory(), path)
+        return write_gsd(self._trajectory(replica), path)
 
 
 def load(path):

@@ -56,3 +56,21 @@ def test_bad_input_raises_the_clis_message(exe, run, tmp_path):
         p = cli(exe, "analyze", *argv, "--out", tmp_path / "x", check=False)
         assert p.returncode == 2 and p.stderr == f"grangas: error: {err.value}\n", argv
     assert not (tmp_path / "x").exists()
+
+
+def test_replicas_and_missing_trajectories(tmp_path):
+    # run.data_sets is the total: 4 data sets, 2 per replica
+    cfg = grangas.Config(TINY, output={"snapshots": True}, run={"replicas": 2, "data_sets": 4})
+    r2 = grangas.run(cfg, out=tmp_path / "r2", progress=False)
+    first, second = r2.trajectory(), r2.trajectory(replica=1)
+    assert len(first) == len(second) == 2
+    assert not np.array_equal(first[0].velocities, second[0].velocities)  # own seeds
+    assert r2.universe(replica=1).trajectory.n_frames == 2
+    a = grangas.analyze(r2.path)  # both replicas, pooled in replica order as the run pools
+    assert a.summary["data_sets"] == 4 and a.summary["sonine"] == r2.summary["sonine"]
+    assert np.array_equal(a.trajectory(replica=1)[1].positions, second[1].positions)
+    with pytest.raises(grangas.InputError, match="replicas 0 to 1"):
+        r2.trajectory(replica=2)
+    plain = grangas.run(TINY, out=tmp_path / "plain", progress=False)
+    with pytest.raises(grangas.InputError, match="output.snapshots = true"):
+        plain.universe()
