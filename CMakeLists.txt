@@ -27,26 +27,8 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
-# The Python interpreter of `grangas figures` / `reproduce` and the Python tests, baked in once
-# (override: -DPython3_EXECUTABLE=...). Without an override, the first python3 on PATH that can
-# import the figures' modules wins: a pyenv python3 without numpy earlier on PATH is skipped.
-function(grangas_python_has_modules result candidate)
-  execute_process(COMMAND ${candidate} -c "import numpy, h5py, matplotlib"
-                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
-  if(NOT rc EQUAL 0)
-    set(${result} FALSE PARENT_SCOPE)
-  endif()
-endfunction()
-if(NOT Python3_EXECUTABLE)
-  find_program(GRANGAS_PYTHON3 NAMES python3 VALIDATOR grangas_python_has_modules)
-  if(GRANGAS_PYTHON3)
-    set(Python3_EXECUTABLE ${GRANGAS_PYTHON3})
-  endif()
-endif()
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
-# Where the installed `grangas` Python package goes (GRANGAS_PYTHON_INSTALL_DIR, relative to the
-# prefix) is set in cmake/GrangasPython.cmake: the dist-packages directory Debian's python3
-# searches for that prefix (/usr/local/lib/python3.X/dist-packages for /usr/local).
+# The Python interpreter of `grangas figures` / `reproduce`, the bindings and the Python tests,
+# and where the installed package goes: cmake/GrangasPython.cmake (included below).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
