@@ -34,12 +34,21 @@ if [ -x build/src/cli/grangas ] && [ ! -e build-fuzz/corpus/checkpoint/run.bin ]
     --set run.data_sets=2 --set run.data_set_interval=5 --set run.equilibration=1 \
     --set measure.correlations=false --set measure.speed_bin=0.5 >/dev/null 2>&1 || true
   [ -e "$tmp/run/checkpoint.bin" ] && cp "$tmp/run/checkpoint.bin" build-fuzz/corpus/checkpoint/run.bin
+  # A cooling run's checkpoint: its samples in the protocol state (format version 4).
+  build/src/cli/grangas run --quiet --out "$tmp/cool" --set system.n_particles=24 \
+    --set forcing.kind=none --set run.protocol=cooling --set system.restitution=0.6 \
+    --set run.equilibration=1 --set run.cooling_collisions=2 --set run.cooling_samples=4 \
+    >/dev/null 2>&1 || true
+  [ -e "$tmp/cool/checkpoint.bin" ] && cp "$tmp/cool/checkpoint.bin" build-fuzz/corpus/checkpoint/cooling.bin
   rm -rf "$tmp"
 fi
 
 for t in config sweep checkpoint; do
   echo "fuzz: fuzz_$t for ${SECONDS_PER_TARGET} s"
-  (cd build-fuzz && ./fuzz_$t "corpus/$t" -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
+  # The config target gets the schema's keys and values as a dictionary (fuzz/config.dict).
+  dict=""
+  [ -e "fuzz/$t.dict" ] && dict="-dict=../fuzz/$t.dict"
+  (cd build-fuzz && ./fuzz_$t "corpus/$t" $dict -max_total_time="$SECONDS_PER_TARGET" -timeout=10 \
       -malloc_limit_mb=512 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
       2>"fuzz_$t.log") || { tail -40 "build-fuzz/fuzz_$t.log"; exit 1; }
   grep -E "stat::number_of_executed_units" "build-fuzz/fuzz_$t.log" || true

@@ -190,8 +190,9 @@ void resolve_initial(const SystemGiven& g, SystemConfig& s) {
                         fmt::format(" (from system.initial = \"{}\")", s.initial));
 }
 
-// Free cooling: no forcing and dissipation; one replica (the dynamics is deterministic, so
-// replicas from one initial state would repeat each other).
+// Free cooling: no forcing and dissipation. Replicas start from their own lattice states
+// (replica seeds); from one system.initial state they would repeat each other (the dynamics
+// is deterministic), so R > 1 needs the lattice start.
 void check_cooling(const Config& c) {
   if (c.forcing.kind != "none")
     throw InputError(fmt::format(
@@ -199,9 +200,11 @@ void check_cooling(const Config& c) {
         c.forcing.kind));
   if (!(c.system.restitution < 1))
     throw InputError("system.restitution = 1 with run.protocol = \"cooling\": must be < 1");
-  if (c.run.replicas != 1)
-    throw InputError(fmt::format("run.replicas = {} with run.protocol = \"cooling\": must be 1",
-                                 c.run.replicas));
+  if (c.run.replicas != 1 && !c.system.initial.empty())
+    throw InputError(fmt::format(
+        "run.replicas = {} with run.protocol = \"cooling\" and system.initial: must be 1 (every "
+        "replica would repeat the one state's deterministic cooling; use the lattice start)",
+        c.run.replicas));
 }
 
 void resolve_kicked(int64_t n, ForcingConfig& f) {

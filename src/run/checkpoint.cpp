@@ -149,6 +149,7 @@ std::string payload(const ReplicaState& s) {
   w.i32(s.exit_code);
   w.f64(s.wall_seconds);
   w.u64(s.sequence);
+  w.str(s.protocol_state);
   return std::move(w.bytes());
 }
 
@@ -190,6 +191,7 @@ ReplicaState parse_payload(std::string_view bytes, uint32_t version) {
   s.exit_code = r.i32("exit code");
   s.wall_seconds = r.f64("wall seconds");
   s.sequence = r.u64("sequence");
+  if (version >= 4) s.protocol_state = r.str("protocol state", r.left());
   if (r.left() != 0) throw codec::DecodeError("payload: bytes after the last field");
   if (s.replicas == 0 || s.replica >= s.replicas || s.pos.size() != s.vel.size() ||
       s.sets.size() > s.data_sets)

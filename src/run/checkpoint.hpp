@@ -22,7 +22,8 @@ namespace grangas {
 // Version 2 adds the engine's whole state, so that a checkpoint can be taken mid-interval;
 // version 1 files (taken at boundaries) are still read.
 // Version 3 adds the approach-speed histogram, the TC counter and the data-set times.
-inline constexpr uint32_t kCheckpointVersion = 3;
+// Version 4 adds the protocol state (free cooling's samples).
+inline constexpr uint32_t kCheckpointVersion = 4;
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kCheckpointPrevFile = "checkpoint.prev.bin";
 

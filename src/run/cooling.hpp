@@ -22,6 +22,9 @@ struct CoolingPoint {
   double mean_temperature = 0;     // time average of T over that interval (KE integral)
   double haff_temperature = 0;     // Haff's law T0 / (1 + t / t0)^2 at this time
   uint64_t guarded = 0;            // collisions made elastic by the collapse guard so far
+  // The engine's cumulative counters at this sample (the next interval's differences).
+  uint64_t total_collisions = 0;
+  double ke_integral = 0;
   measure::CoolingObservables obs;
 };
 
@@ -38,20 +41,50 @@ struct CoolingAnalysis {
   double scaling_from = 5;
   double a2_mean = 0, a2_error = 0, a3_mean = 0, a3_error = 0;
   int scaling_samples = 0;
+  // The shear mode against linear stability (theory/hcs.hpp): d ln(T_shear / T) / dc, the
+  // theory's (zeta - 2 eta k_min^2 / n) / omega, and the measured least-squares slope with its
+  // standard error over the growth window: c >= growth_from, before the Haff departure, and
+  // T_shear < 0.1 N T (the mode's flow energy still small: the linear regime). The predicted
+  // departure is ln(shear_factor / (T_shear / T at c = 0)) / growth (unstable boxes only).
+  double growth_from = 1;
+  double shear_growth_theory = 0, shear_growth = 0, shear_growth_error = 0;
+  int shear_growth_samples = 0;
+  double shear_departure_predicted_collisions = -1;
 };
 
 // The sample instants in collisions per particle: 0, then `samples` - 1 values geometric from
 // min(0.1, total / 100) to `total`.
 std::vector<double> cooling_schedule(double total, int64_t samples);
 
-CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts);
+// `growth_theory`: the theory's shear-mode growth per collision per particle at k_min;
+// `n`: the number of particles (the linear-regime bound of the growth window).
+CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, double growth_theory,
+                                double n);
+
+// The theory's growth per collision per particle of T_shear / T at k_min = 2 pi / L.
+double shear_growth_per_collision(const Config& config);
+
+// A run of R > 1 replicas (each from its own lattice start, replica_seed): the ensemble
+// cooling.json of the run directory. Sample k is averaged over the replicas that reached it
+// (all of them, but after a collapse); every series is the mean with its standard error over
+// the replicas (`NAME_error`), the analysis is that of the mean series.
+std::string cooling_ensemble_json(const Config& config,
+                                  const std::vector<std::vector<CoolingPoint>>& reps,
+                                  const std::string& failure);
 
 // The cooling.json text: configuration, theory (theory/hcs.hpp), series and analysis.
 std::string cooling_json(const Config& config, const std::vector<CoolingPoint>& pts,
                          const CoolingAnalysis& an, const std::string& failure);
 
-// Runs the protocol in options.out_dir. Returns 0, 3 (collapse; the samples so far are
-// written) or 128 + signal (stopped; the samples so far are written, no resume: run again).
+// The run.log line of a written cooling.json: how long the run followed Haff's law, whether and
+// when the shear mode left it (with the linear-stability prediction), the scaling a2.
+std::string cooling_report_line(const std::filesystem::path& cooling_json_file);
+
+// Runs the protocol in options.out_dir (R = run.replicas replicas, in DIR/replica-k when
+// R > 1), resuming from the checkpoints there if any. Checkpoints (checkpoint.bin) every
+// output.checkpoint_seconds, at any moment of an interval, and on SIGINT/SIGTERM; a resumed run
+// equals the uninterrupted one bit for bit. Returns 0, 3 (collapse; the samples so far are
+// written) or 128 + signal (stopped: a checkpoint is written, --resume continues).
 int run_cooling(const Config& config, const RunOptions& options);
 
 }  // namespace grangas

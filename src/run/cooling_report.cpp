@@ -1,7 +1,10 @@
 // run/cooling_report.cpp — the free-cooling schedule, the analysis of the series against Haff's
 // law, and cooling.json (see cooling.hpp, docs/cooling.md).
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "io/config_json.hpp"
@@ -21,8 +24,38 @@ std::vector<double> cooling_schedule(double total, int64_t samples) {
   return c;
 }
 
-CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts) {
+double shear_growth_per_collision(const Config& config) {
+  const double e = config.system.restitution, nu = config.system.volume_fraction;
+  const double a2 = theory::a2_hcs(3, e);
+  // Both rates scale as sqrt(T): evaluate at T = 1.
+  return theory::shear_mode_growth_rate(e, nu, 1.0, a2, 2.0 * M_PI / config.system.box_length) /
+         theory::collision_frequency(nu, 1.0, a2);
+}
+
+namespace {
+
+// Least-squares slope of y against x, with its standard error from the residuals.
+void slope_fit(const std::vector<double>& x, const std::vector<double>& y, double& slope,
+               double& error) {
+  slope = error = 0;
+  const size_t m = x.size();
+  if (m < 3) return;
+  double mx = 0, my = 0;
+  for (size_t i = 0; i < m; ++i) mx += x[i] / double(m), my += y[i] / double(m);
+  double sxx = 0, sxy = 0;
+  for (size_t i = 0; i < m; ++i) sxx += (x[i] - mx) * (x[i] - mx), sxy += (x[i] - mx) * (y[i] - my);
+  slope = sxy / sxx;
+  double rss = 0;
+  for (size_t i = 0; i < m; ++i) rss += std::pow(y[i] - my - slope * (x[i] - mx), 2);
+  error = std::sqrt(rss / double(m - 2) / sxx);
+}
+
+}  // namespace
+
+CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, double growth_theory,
+                                double n) {
   CoolingAnalysis an;
+  an.shear_growth_theory = growth_theory;
   if (pts.empty()) return an;
   an.t0_temperature = pts.front().obs.temperature;
   an.a2_start = pts.front().obs.a2;
@@ -65,6 +98,22 @@ CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts) {
   mean_err(a2, an.a2_mean, an.a2_error);
   mean_err(a3, an.a3_mean, an.a3_error);
   an.scaling_samples = int(a2.size());
+  // The shear mode's growth: ln(T_shear / T) against c in the linear window (see cooling.hpp).
+  std::vector<double> c, lr;
+  for (const CoolingPoint& p : pts) {
+    const bool haff_left = an.haff_departure_time >= 0 && p.time >= an.haff_departure_time;
+    const double ratio = p.obs.shear_temperature / p.obs.temperature;
+    if (p.collisions >= an.growth_from && !haff_left && ratio < 0.1 * n && ratio > 0) {
+      c.push_back(p.collisions);
+      lr.push_back(std::log(ratio));
+    }
+  }
+  slope_fit(c, lr, an.shear_growth, an.shear_growth_error);
+  an.shear_growth_samples = int(c.size());
+  const double r0 = pts.front().obs.shear_temperature / pts.front().obs.temperature;
+  if (growth_theory > 0 && r0 > 0)
+    an.shear_departure_predicted_collisions =
+        std::max(0.0, std::log(an.shear_factor / r0)) / growth_theory;
   return an;
 }
 
@@ -126,22 +175,64 @@ std::string cooling_json(const Config& config, const std::vector<CoolingPoint>& 
       {"density_contrast", series([](const CoolingPoint& p) { return p.obs.density_contrast; })},
       {"guarded_collisions", series([](const CoolingPoint& p) { return p.guarded; })}};
   auto maybe = [](double x) { return x < 0 ? json(nullptr) : json(x); };
-  j["analysis"] = {{"haff_tolerance", an.haff_tolerance},
-                   {"haff_departure_time", maybe(an.haff_departure_time)},
-                   {"haff_departure_collisions", maybe(an.haff_departure_collisions)},
-                   {"shear_factor", an.shear_factor},
-                   {"shear_departure_time", maybe(an.shear_departure_time)},
-                   {"shear_departure_collisions", maybe(an.shear_departure_collisions)},
-                   {"decades_followed", an.decades_followed},
-                   {"a2_start", an.a2_start},
-                   {"scaling_from_collisions", an.scaling_from},
-                   {"scaling_samples", an.scaling_samples},
-                   {"a2_scaling", an.a2_mean},
-                   {"a2_scaling_error", an.a2_error},
-                   {"a3_scaling", an.a3_mean},
-                   {"a3_scaling_error", an.a3_error},
-                   {"coarse_cells", pts.empty() ? 0 : pts.front().obs.coarse_cells}};
+  j["analysis"] = {
+      {"haff_tolerance", an.haff_tolerance},
+      {"haff_departure_time", maybe(an.haff_departure_time)},
+      {"haff_departure_collisions", maybe(an.haff_departure_collisions)},
+      {"shear_factor", an.shear_factor},
+      {"shear_departure_time", maybe(an.shear_departure_time)},
+      {"shear_departure_collisions", maybe(an.shear_departure_collisions)},
+      {"decades_followed", an.decades_followed},
+      {"shear_growth_theory_per_collision", an.shear_growth_theory},
+      {"shear_growth_per_collision", an.shear_growth},
+      {"shear_growth_error", an.shear_growth_error},
+      {"shear_growth_samples", an.shear_growth_samples},
+      {"shear_departure_predicted_collisions", maybe(an.shear_departure_predicted_collisions)},
+      {"homogeneous", an.haff_departure_time < 0 && an.shear_departure_time < 0},
+      {"a2_start", an.a2_start},
+      {"scaling_from_collisions", an.scaling_from},
+      {"scaling_samples", an.scaling_samples},
+      {"a2_scaling", an.a2_mean},
+      {"a2_scaling_error", an.a2_error},
+      {"a3_scaling", an.a3_mean},
+      {"a3_scaling_error", an.a3_error},
+      {"coarse_cells", pts.empty() ? 0 : pts.front().obs.coarse_cells}};
   return j.dump(1) + "\n";
+}
+
+std::string cooling_report_line(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json &a = j["analysis"], &th = j["theory"];
+  const double l = th["box_length"].get<double>(), lc = th["shear_critical_box_length"];
+  std::string shear;
+  if (a["shear_departure_time"].is_null()) {
+    shear = fmt::format("the shear mode stayed with Haff's law (L = {:.4g} {} L_c = {:.4g})", l,
+                        l < lc ? "<" : ">=", lc);
+  } else {
+    shear = fmt::format(
+        "the shear mode left Haff's law at t = {:.6g} (c = {:.4g}; linear stability, L = {:.4g} "
+        "> L_c = {:.4g}: c = {}), growing by {:.4f} +- {:.4f} per collision (theory {:.4f})",
+        a["shear_departure_time"].get<double>(), a["shear_departure_collisions"].get<double>(), l,
+        lc,
+        a["shear_departure_predicted_collisions"].is_null()
+            ? std::string("never")
+            : fmt::format("{:.4g}", a["shear_departure_predicted_collisions"].get<double>()),
+        a["shear_growth_per_collision"].get<double>(), a["shear_growth_error"].get<double>(),
+        a["shear_growth_theory_per_collision"].get<double>());
+  }
+  const std::string haff = a["haff_departure_time"].is_null()
+                               ? std::string("followed Haff's law to the end")
+                               : fmt::format("left Haff's law at t = {:.6g} (c = {:.4g})",
+                                             a["haff_departure_time"].get<double>(),
+                                             a["haff_departure_collisions"].get<double>());
+  return fmt::format(
+      "{} {} (|T/T_Haff - 1| <= {}, {:.3g} decades of T); {}; scaling a2 = {:.4f} "
+      "+- {:.4f} (HCS theory {:.4f})",
+      a["homogeneous"].get<bool>() ? "stayed homogeneous:" : "not homogeneous:", haff,
+      a["haff_tolerance"].get<double>(), a["decades_followed"].get<double>(), shear,
+      a["a2_scaling"].get<double>(), a["a2_scaling_error"].get<double>(),
+      th["a2_hcs"].get<double>());
 }
 
 }  // namespace grangas

@@ -48,6 +48,9 @@ struct ReplicaState {
   int32_t exit_code = 0;
   double wall_seconds = 0;  // wall time spent on this replica over all sessions
   uint64_t sequence = 0;    // checkpoints written before this one
+  // What a protocol other than the steady one keeps (free cooling: its samples so far,
+  // run/cooling_state.hpp), in that protocol's own encoding; empty for steady runs.
+  std::string protocol_state;
 };
 
 }  // namespace grangas

@@ -187,7 +187,7 @@ int run_dir(const Config& config, const RunOptions& options) {
   // One process per run directory (and per replica directory, which mpirun ranks lock alone).
   const auto r = uint32_t(config.run.replicas);
   RunDirLock lock(dir);
-  // Free cooling has no checkpoints: a resumed cooling run is run again from its start.
+  // Free cooling: its own replica loop and checkpoints (run/cooling.hpp).
   if (config.run.protocol == "cooling") return run_cooling(config, options);
   std::vector<std::unique_ptr<RunDirLock>> replica_locks;
   for (uint32_t k = 0; r > 1 && k < r; ++k)

@@ -4,3 +4,10 @@ grangas_add_test(test_cooling SOURCES test_cooling.cpp LIBS grangas_run grangas_
 grangas_add_test(test_extend SOURCES test_extend.cpp LIBS grangas_run)
 grangas_add_test(test_sampling_phase SOURCES test_sampling_phase.cpp LIBS grangas_run)
 grangas_add_test(test_collapse_model SOURCES test_collapse_model.cpp LIBS grangas_run)
+# Free cooling: checkpoints and resume bit for bit, replicas and their ensemble (seconds).
+grangas_add_test(test_cooling_resume SOURCES test_cooling_resume.cpp LIBS grangas_run)
+# Free cooling above L_c: the shear instability and its report (seconds).
+grangas_add_test(test_cooling_instability SOURCES test_cooling_instability.cpp LIBS grangas_run)
+# The long HCS validations (minutes; docs/cooling.md): ctest -L long -R CoolingLong
+grangas_add_test(test_cooling_long SOURCES test_cooling_long.cpp LIBS grangas_run grangas_dsmc
+                 LABELS long)

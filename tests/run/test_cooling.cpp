@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "dsmc/simulate.hpp"
@@ -16,6 +17,7 @@
 #include "io/initial_state_file.hpp"
 #include "measure/cooling_observables.hpp"
 #include "run/cooling.hpp"
+#include "run/cooling_util.hpp"
 #include "run/plan.hpp"
 #include "run/run.hpp"
 #include "run/start_state.hpp"
@@ -26,21 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("grangas_test_cooling_" + name);
-  fs::remove_all(d);
-  return d;
-}
-
-nlohmann::json run_cooling_json(const std::vector<std::string>& sets, const fs::path& dir) {
-  RunOptions o;
-  o.out_dir = dir.string();
-  o.quiet = true;
-  EXPECT_EQ(run_simulation(parse_config("", sets), o), 0);
-  EXPECT_TRUE(fs::exists(dir / "final.h5"));
-  std::ifstream in(dir / "cooling.json");
-  return nlohmann::json::parse(in);
-}
+using testing_cooling::fresh_dir;
+using testing_cooling::last_log_line;
+using testing_cooling::run_cooling_json;
 
 TEST(Cooling, ScheduleIsGeometricInCollisions) {
   const std::vector<double> c = cooling_schedule(100.0, 5);
@@ -105,40 +95,16 @@ TEST(Cooling, DiluteHcsFollowsHaffAndReachesTheDsmcA2) {
   const double e = 0.5, nu = 0.02;
   const int seeds = 4;
   std::vector<nlohmann::json> runs;
+  std::vector<std::string> dirs;
   for (int s = 1; s <= seeds; ++s) {
+    dirs.push_back(fresh_dir("hcs_" + std::to_string(s)).string());
     runs.push_back(run_cooling_json(
         {"system.n_particles=2000", "system.volume_fraction=0.02", "system.restitution=0.5",
          "forcing.kind=none", "run.protocol=cooling", "run.equilibration=10",
          "run.cooling_collisions=25", "run.cooling_samples=50", "run.seed=" + std::to_string(s)},
-        fresh_dir("hcs_" + std::to_string(s))));
+        dirs.back()));
   }
-  const nlohmann::json& j0 = runs[0];
-  ASSERT_TRUE(j0["theory"]["shear_stable"].get<bool>());
-  const size_t m = j0["series"]["time"].size();
-  // ln(T / T_Haff) at every sample: its spread over the seeds is the statistical error.
-  // Expected size: the energy lost per collision is (1 - e^2) g_n^2 / 4 with g_n^2 exponential
-  // (relative std 1), so after c collisions per particle std(ln T) ~ gamma sqrt(2 c / N)
-  // = 0.25 sqrt(2 * 25 / 2000) = 4 % — plus the start-up transient of a2 (t0 uses the HCS a2
-  // from the start). Each seed's mean over seeds is compared within 4 standard errors plus
-  // the Enskog theory's own accuracy for zeta at nu = 0.02 (1 %, which over t = 3 t0 moves
-  // ln T by 1.5 %).
-  double decades = 0;
-  for (size_t k = 1; k < m; ++k) {
-    double mean = 0, sq = 0;
-    for (const auto& j : runs) {
-      const double r = std::log(j["series"]["temperature"][k].get<double>() /
-                                j["series"]["haff_temperature"][k].get<double>());
-      mean += r / seeds;
-      sq += r * r;
-    }
-    const double sd = std::sqrt(std::max(0.0, (sq - seeds * mean * mean) / (seeds - 1)));
-    const double c = j0["series"]["collisions_per_particle"][k].get<double>();
-    const double sd_model = 0.25 * std::sqrt(2.0 * std::max(c, 1.0) / 2000.0);
-    EXPECT_LT(std::abs(mean), 4.0 * std::max(sd, sd_model) / std::sqrt(double(seeds)) + 0.015)
-        << "sample " << k << " c = " << c;
-    decades = std::log10(j0["series"]["temperature"][0].get<double>() /
-                         j0["series"]["temperature"][k].get<double>());
-  }
+  const double decades = testing_cooling::check_haff_and_homogeneous(runs, e, 2000, dirs.front());
   EXPECT_GT(decades, 2.0);  // 25 collisions per particle at gamma = 0.25: ~2.7 decades
   // The scaled a2 after 5 collisions per particle, pooled over the seeds, against the DSMC of
   // the scaling state (same e; DSMC is independent of nu but for the time unit).

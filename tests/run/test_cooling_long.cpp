@@ -1,0 +1,69 @@
+// tests/run/test_cooling_long.cpp — the long free-cooling validations (ctest label `long`,
+// a few minutes on 2 cores; docs/cooling.md "Tests"):
+//   ctest --test-dir build -L long -R CoolingLong --output-on-failure
+//   * the dilute HCS at N = 10,000 below L_c follows Haff's law over six decades of T within
+//     its statistical error, stays homogeneous, and its scaled a2 agrees with a longer DSMC;
+//   * two bigger unstable boxes (~3 L_c, N = 16,000 at nu = 0.1 and N = 74,000 at nu = 0.05)
+//     leave the homogeneous state at the linear-stability growth rate of their shear mode.
+#include <gtest/gtest.h>
+
+#include "dsmc/simulate.hpp"
+#include "run/cooling_util.hpp"
+#include "theory/hcs.hpp"
+
+namespace grangas {
+namespace {
+
+using testing_cooling::check_against_linear_stability;
+using testing_cooling::check_haff_and_homogeneous;
+using testing_cooling::fresh_dir;
+using testing_cooling::run_cooling_json;
+using testing_cooling::unstable_runs;
+
+// e = 0.5, nu = 0.02, N = 10,000: L = 63.6 < L_c = 80; 55 collisions per particle at
+// gamma = 0.25 cool by exp(-13.8): six decades of T. 4 seeds.
+TEST(CoolingLong, DiluteHcsFollowsHaffOverSixDecadesAndReachesTheDsmcA2) {
+  const double e = 0.5;
+  const int seeds = 4, n = 10000;
+  std::vector<nlohmann::json> runs;
+  std::vector<std::string> dirs;
+  for (int s = 1; s <= seeds; ++s) {
+    dirs.push_back(fresh_dir("long_hcs_" + std::to_string(s)).string());
+    runs.push_back(
+        run_cooling_json({"system.n_particles=" + std::to_string(n), "system.volume_fraction=0.02",
+                          "system.restitution=0.5", "forcing.kind=none", "run.protocol=cooling",
+                          "run.equilibration=10", "run.cooling_collisions=55",
+                          "run.cooling_samples=80", "run.seed=" + std::to_string(s)},
+                         dirs.back()));
+  }
+  EXPECT_GT(check_haff_and_homogeneous(runs, e, n, dirs.front()), 5.5);
+  // The scaled a2 (c >= 5), pooled over the seeds, against a DSMC of 4x the usual length.
+  double a2 = 0, var = 0;
+  for (const auto& j : runs) {
+    a2 += j["analysis"]["a2_scaling"].get<double>() / seeds;
+    var += std::pow(j["analysis"]["a2_scaling_error"].get<double>(), 2) / (seeds * seeds);
+  }
+  const Config dc = parse_config(
+      "", {"system.n_particles=200000", "system.volume_fraction=0.02", "system.restitution=0.5",
+           "forcing.kind=none", "run.protocol=cooling", "run.equilibration=20", "run.data_sets=40",
+           "run.data_set_interval=5", "measure.correlations=false"});
+  const dsmc::DsmcResult d = dsmc::simulate_dsmc(dc, {});
+  const double a2_dsmc = d.summary["sonine"]["a2"]["mean"].get<double>();
+  const double se_dsmc = d.summary["dsmc"]["sonine_standard_error"]["a2"].get<double>();
+  std::cout << "scaled a2: MD " << a2 << " +- " << std::sqrt(var) << ", DSMC " << a2_dsmc << " +- "
+            << se_dsmc << ", first Sonine " << theory::a2_hcs(3, e) << "\n";
+  EXPECT_NEAR(a2, a2_dsmc, 4.0 * std::sqrt(var + se_dsmc * se_dsmc));
+}
+
+// e = 0.5, nu = 0.1, N = 16,000: L = 43.7 = 3.0 L_c (L_c = 14.5); 4 seeds.
+TEST(CoolingLong, UnstableBoxAtNu010LeavesAtTheLinearStabilityRate) {
+  check_against_linear_stability(unstable_runs(16000, 0.1, 4, 30, 70, "long_unstable_010_"));
+}
+
+// e = 0.5, nu = 0.05, N = 74,000: L = 91.9 = 3.0 L_c (L_c = 30.6); 4 seeds.
+TEST(CoolingLong, UnstableBoxAtNu005LeavesAtTheLinearStabilityRate) {
+  check_against_linear_stability(unstable_runs(74000, 0.05, 4, 30, 70, "long_unstable_005_"));
+}
+
+}  // namespace
+}  // namespace grangas
