@@ -2,17 +2,19 @@
 #include "dsmc/noise.hpp"
 
 #include "core/random.hpp"
+#include "core/ziggurat.hpp"
 
 namespace grangas::dsmc {
 
 NoiseSums add_increments(std::vector<Vec3>& v, uint32_t begin, uint32_t end, uint64_t seed,
-                         uint64_t step, double sigma, const Ziggurat& normal) {
+                         uint64_t step, double sigma) {
   NoiseSums s;
+  const Ziggurat& normal = Ziggurat::standard();
   for (uint32_t i = begin; i < end; ++i) {
     RandomStream rng(seed, Stream::DsmcNoise, step, i);
-    const double x = normal(rng.next_u32(), rng);
-    const double y = normal(rng.next_u32(), rng);
-    const double z = normal(rng.next_u32(), rng);
+    const double x = normal(rng);
+    const double y = normal(rng);
+    const double z = normal(rng);
     const Vec3 xi{sigma * x, sigma * y, sigma * z};
     s.ke_before += 0.5 * norm2(v[i]);
     v[i] += xi;

@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "core/vec3.hpp"
-#include "dsmc/ziggurat.hpp"
 
 namespace grangas::dsmc {
 
@@ -25,10 +24,10 @@ struct NoiseSums {
   double ke_before = 0;  // sum v^2 / 2 before the increments
 };
 
-// Adds the raw increments (standard deviation `sigma` per component, normals by `normal`) of
-// noise step `step` to particles [begin, end) of `v`.
+// Adds the raw increments (standard deviation `sigma` per component, normals from
+// core/ziggurat.hpp) of noise step `step` to particles [begin, end) of `v`.
 NoiseSums add_increments(std::vector<Vec3>& v, uint32_t begin, uint32_t end, uint64_t seed,
-                         uint64_t step, double sigma, const Ziggurat& normal);
+                         uint64_t step, double sigma);
 
 // Subtracts `mean` from particles [begin, end); returns their kinetic energy afterwards.
 double subtract_mean(std::vector<Vec3>& v, uint32_t begin, uint32_t end, const Vec3& mean);

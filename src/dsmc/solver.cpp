@@ -84,8 +84,7 @@ void Solver::noise(double h) {
   const double sigma = std::sqrt(2.0 * p_.strength * h * n_ / (n_ - 1.0));
   std::vector<NoiseSums> sums(groups_);
   for_groups([&](uint32_t b) {
-    sums[b] = add_increments(v_, group_begin(b), group_begin(b + 1), p_.seed, noise_step_, sigma,
-                             normal_);
+    sums[b] = add_increments(v_, group_begin(b), group_begin(b + 1), p_.seed, noise_step_, sigma);
   });
   Vec3 xi{0, 0, 0};
   double ke_before = 0;

@@ -19,7 +19,6 @@
 #include "core/snapshot.hpp"
 #include "core/vec3.hpp"
 #include "dsmc/collide.hpp"
-#include "dsmc/ziggurat.hpp"
 
 namespace grangas::dsmc {
 
@@ -77,7 +76,6 @@ class Solver {
   double time_ = 0, ke_ = 0;
   uint64_t noise_step_ = 0;
   SolverStats stats_;
-  Ziggurat normal_;
 };
 
 }  // namespace grangas::dsmc

@@ -11,11 +11,9 @@
 // Gaussian by (seed, KickGaussian, step, pair), and both act on particle ids, so the kicks
 // do not depend on how an engine orders its arrays.
 //
-// The Gaussians are drawn by the ziggurat method (Marsaglia & Tsang 2000, in Doornik's 2005
-// form: 128 layers, a 64-bit word per try, 7 bits choose the layer and 53 independent bits
-// the abscissa; Marsaglia's exact tail beyond R). It is an exact N(0,1) sampler, not an
-// approximation; about 99 % of draws cost one word and a multiply, against a log, a square
-// root and a sine-cosine pair for Box-Muller. Its tables are built once with std::exp / log.
+// The Gaussians are drawn by core/ziggurat.hpp (Marsaglia & Tsang's ziggurat in Doornik's 2005
+// form, an exact N(0,1) sampler shared with the DSMC): about 99 % of draws cost one word pair
+// and a multiply, against a log, a square root and a sine-cosine pair for Box-Muller.
 #pragma once
 #include <cstddef>
 #include <cstdint>

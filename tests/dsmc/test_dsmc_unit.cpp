@@ -1,4 +1,5 @@
-// tests/dsmc/test_dsmc_unit.cpp — the parts of the DSMC one by one: normal variates, impact
+// tests/dsmc/test_dsmc_unit.cpp — the parts of the DSMC one by one (its normal variates:
+// tests/core/test_ziggurat.cpp): impact
 // directions, one collision step (momentum, energy, rate), the white-noise step (momentum,
 // heating 2F), reproducibility across threads, the Enskog collision frequency and the energy
 // balance, and the `grangas dsmc` outputs (summary keys shared with the MD, results.h5).
@@ -14,31 +15,12 @@
 #include "dsmc/run_dsmc.hpp"
 #include "dsmc/simulate.hpp"
 #include "dsmc/solver.hpp"
-#include "dsmc/ziggurat.hpp"
 #include "engine/initial_state.hpp"
 #include "theory/enskog.hpp"
 #include "theory/sonine_theory.hpp"
 
 namespace grangas::dsmc {
 namespace {
-
-TEST(DsmcUnit, ZigguratIsStandardNormal) {
-  const Ziggurat z;
-  double m1 = 0, m2 = 0, m4 = 0, tail = 0;
-  constexpr int kN = 1'000'000;
-  RandomStream rng(7, Stream::Test, 0, 0);
-  for (int i = 0; i < kN; ++i) {
-    const double x = z(rng.next_u32(), rng);
-    m1 += x;
-    m2 += x * x;
-    m4 += x * x * x * x;
-    tail += std::fabs(x) > 3.0;
-  }
-  EXPECT_NEAR(m1 / kN, 0.0, 5e-3);          // s.e. 1e-3
-  EXPECT_NEAR(m2 / kN, 1.0, 5e-3);          // s.e. 1.4e-3
-  EXPECT_NEAR(m4 / kN, 3.0, 4e-2);          // s.e. 1e-2
-  EXPECT_NEAR(tail / kN, 0.0026998, 3e-4);  // s.e. 5e-5
-}
 
 TEST(DsmcUnit, LambertDirectionHasCosineDensity) {
   RandomStream rng(3, Stream::Test, 1, 0);
