@@ -56,6 +56,8 @@ void Engine::setup() {
   init_offsets();
   tree_.resize(n_ + 1);  // leaf n_ is the system event (kicks)
   if (p_.forcing) forcing_.emplace(*p_.forcing, n_);
+  // TC memory: absolute times, kept across advance_to() calls (the engine state carries it).
+  last_collision_.assign(p_.tc_time > 0 ? n_ : 0, -EventTree::kNever);
   pool_ = std::make_unique<WorkerPool>(p_.threads);
   select_kernels();
 }
@@ -107,7 +109,6 @@ void Engine::canonicalize() {
   events_ = 0;
   collisions_in_window_ = 0;
   collapse_t0_ = t_now_;
-  if (p_.tc_time > 0) last_collision_.assign(n_, -EventTree::kNever);
 }
 
 bool Engine::run_events(const Interrupt& interrupt) {

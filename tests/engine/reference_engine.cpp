@@ -45,7 +45,7 @@ void ReferenceEngine::collide(int i, int j) {
   const Vec3 n = (1.0 / norm(d)) * d;
   const double g = dot(v_[i] - v_[j], n);
   double e = g < guard_ ? 1.0 : e_;
-  // TC model: elastic if either sphere collided less than tc ago (memory kept per call).
+  // TC model: elastic if either sphere collided less than tc ago (memory kept across calls).
   if (g >= guard_ && tc_ > 0 && (t_ - last_[i] < tc_ || t_ - last_[j] < tc_)) e = 1.0;
   if (tc_ > 0) last_[i] = last_[j] = t_;
   if (g > 0) {
@@ -76,7 +76,7 @@ void ReferenceEngine::advance_to(double t_end) {
   // two changes course (the same rule as the fast engine).
   int last_i = -1, last_j = -1;
   const int n = int(r_.size());
-  last_.assign(r_.size(), -std::numeric_limits<double>::infinity());
+  if (last_.size() != r_.size()) last_.assign(r_.size(), -std::numeric_limits<double>::infinity());
   for (;;) {
     double best = std::numeric_limits<double>::infinity();
     int bi = -1, bj = -1;

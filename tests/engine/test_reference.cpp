@@ -51,15 +51,16 @@ void compare_logs(const Case& c, double box, const Engine& fast,
 // Each case runs on 1 and on 2 threads (the boxes have >= 5 cells a side, so 2 threads
 // really split the batch re-prediction) and with each pair kernel (vector: AVX2 where the
 // CPU has it, the SSE2 baseline; scalar), against one reference run.
-void compare(const Case& c) {
+void compare(const Case& c, int calls = 4) {
   const double box = std::cbrt(c.n * M_PI / 6 / c.nu);
   auto pos = lattice_positions(c.n, box);
   auto vel = maxwellian_velocities(c.n, 1.0, 11);
   std::optional<WhiteNoiseParams> forcing;
   if (c.kicked) forcing = WhiteNoiseParams{0.5, 0.05, uint32_t(c.kicked), 5};
   testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing, c.tc);
-  // The same boundaries as the fast engine: the TC memory starts afresh at each advance_to.
-  for (int k = 1; k <= 4; ++k) ref.advance_to(c.t_end * k / 4);
+  // One call: the reference has no boundaries, so the fast engine's calls must not matter
+  // (the TC memory holds absolute times and outlives advance_to()).
+  ref.advance_to(c.t_end);
   ASSERT_GT(ref.log().size(), 2u * c.n) << "the run is too short to test anything";
   using Simd = EngineParams::Simd;
   for (unsigned threads : {1u, 2u})
@@ -80,7 +81,10 @@ void compare(const Case& c) {
       std::vector<CollisionRecord> log;
       fast.set_collision_log(&log);
       // Several calls, so the synchronise/reorder/rebuild path is exercised too.
-      for (int k = 1; k <= 4; ++k) fast.advance_to(c.t_end * k / 4);
+      for (int k = 1; k <= calls; ++k) fast.advance_to(c.t_end * k / calls);
+      if (c.tc > 0) {
+        EXPECT_GT(fast.stats().tc_elastic, 0u);
+      }
       compare_logs(c, box, fast, log, ref);
     }
 }
@@ -106,6 +110,12 @@ TEST(ReferenceEngine, DiluteSameEvents) {
 TEST(ReferenceEngine, VeryInelasticDenseSameEvents) { compare({128, 0.214, 0.1, 1.2, 128}); }
 // The TC model (t_c = 0.002, ~1 % of a collision time) elastic within t_c of a contact.
 TEST(ReferenceEngine, TcModelSameEvents) { compare({128, 0.214, 0.1, 1.2, 128, 0.002}); }
+// Many advance_to() boundaries (every ~0.1 collision per particle) against one reference call:
+// collisions less than t_c apart across a boundary must still be elastic. Before the TC memory
+// outlived the calls, this failed at the first contact a boundary cut.
+TEST(ReferenceEngine, TcMemoryOutlivesAdvanceToCalls) {
+  compare({128, 0.214, 0.1, 1.2, 128, 0.002}, 64);
+}
 
 }  // namespace
 }  // namespace grangas
