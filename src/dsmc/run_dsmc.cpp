@@ -58,6 +58,8 @@ int run_dsmc(const Config& config, const DsmcRunOptions& options) {
   };
   DsmcResult r = simulate_dsmc(config, cb);
   if (bar) bar->finish();
+  if (r.summary.contains("warnings"))
+    for (const auto& w : r.summary["warnings"]) log(w.get<std::string>());
   if (r.sampler.data_sets() > 0)
     write_results_h5((dir / "results.h5").string(), r.sampler.results(), config_text,
                      flat_scalars(r.summary));

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "dsmc/simulate.hpp"
+#include "measure/blocking.hpp"
 #include "theory/hcs.hpp"
 #include "theory/report.hpp"
 
@@ -15,14 +16,16 @@ namespace grangas::dsmc {
 
 namespace {
 
+// mean, std over data sets and the blocking standard error, as the MD (run/summary.cpp).
+template <class F>
+measure::Blocking over_sets(const std::vector<SetRecord>& sets, F field) {
+  std::vector<double> x;
+  for (const SetRecord& r : sets) x.push_back(field(r));
+  return measure::blocking(x);
+}
 template <class F>
 nlohmann::json mean_std(const std::vector<SetRecord>& sets, F field) {
-  double m = 0, s = 0;
-  for (const SetRecord& r : sets) m += field(r);
-  if (!sets.empty()) m /= double(sets.size());
-  for (const SetRecord& r : sets) s += (field(r) - m) * (field(r) - m);
-  const double sd = sets.size() > 1 ? std::sqrt(s / double(sets.size() - 1)) : 0.0;
-  return {{"mean", m}, {"std", sd}};
+  return measure::blocking_json(over_sets(sets, field));
 }
 
 }  // namespace
@@ -40,10 +43,15 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   j["seed"] = config.run.seed;
   j["samples"] = s.size();
   j["status"] = "ok";
-  j["temperature"] = mean_std(s, [](const SetRecord& x) { return x.temperature; });
+  // As the MD: `temperature` is the time average over each interval, `snapshot` Eq. 6 at the
+  // data-set instants (the temperature that scales f(c) and the a_k).
+  const measure::Blocking tavg =
+      over_sets(s, [](const SetRecord& x) { return x.mean_temperature; });
+  const double t_avg = tavg.mean;
+  j["temperature"] = measure::blocking_json(tavg);
   j["temperature"]["target"] = p.temperature;
-  const double t_avg = mean_std(s, [](const SetRecord& x) { return x.mean_temperature; })["mean"];
   j["temperature"]["time_average"] = t_avg;
+  j["temperature"]["snapshot"] = mean_std(s, [](const SetRecord& x) { return x.temperature; });
   const double t_ref = s.empty() ? p.temperature : t_avg;
   j["collision_frequency"] = mean_std(s, [](const SetRecord& x) { return x.collision_frequency; });
   j["collision_frequency"]["enskog"] = plan_collision_frequency(p, t_ref);
@@ -51,9 +59,8 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   for (const SetRecord& x : s) pmax = std::max(pmax, x.momentum);
   j["momentum_max_abs"] = pmax;
   j["energy_balance"] = {
-      {"injected_rate", mean_std(s, [](const SetRecord& x) { return x.injected_rate; })["mean"]},
-      {"dissipated_rate",
-       mean_std(s, [](const SetRecord& x) { return x.dissipated_rate; })["mean"]},
+      {"injected_rate", over_sets(s, [](const SetRecord& x) { return x.injected_rate; }).mean},
+      {"dissipated_rate", over_sets(s, [](const SetRecord& x) { return x.dissipated_rate; }).mean},
       {"units", "energy per particle per unit time"}};
   j["time"] = {{"mean_collision_time", p.collision_time},
                {"time_step", p.time_step},
@@ -84,12 +91,11 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   const nlohmann::json measured = r.sampler.summary_json();
   for (const auto& [key, value] : measured.items())
     if (!j.contains(key)) j[key] = value;
-  // Standard errors of the mean over data sets (the samplers give the spread, std).
-  const double m = double(std::max<std::size_t>(s.size(), 1));
+  // The blocking standard errors of the a_k (sonine.aK.se), also kept under their old key.
   nlohmann::json se = nlohmann::json::object();
   if (j.contains("sonine")) {
     for (const auto& [key, value] : j["sonine"].items())
-      if (value["std"].is_number()) se[key] = value["std"].get<double>() / std::sqrt(m);
+      if (value.contains("se") && value["se"].is_number()) se[key] = value["se"];
   }
   j["dsmc"]["sonine_standard_error"] = se;
   const bool hs = p.kernel == Kernel::HardSpheres;
@@ -108,51 +114,53 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
     j["dsmc"]["scaled_cooling_rate"] =
         j["energy_balance"]["dissipated_rate"].get<double>() / (1.5 * p.temperature);
   }
+  // The MD's warnings: correlated data sets, blocking without a plateau.
+  j["warnings"] = measure::blocking_warnings(j);
   return j;
 }
 
 std::string dsmc_summary_text(const nlohmann::json& j) {
+  // The MD's layout (run/summary.cpp): mean +- standard error (blocking), then std.
   auto num = [&](const char* a, const char* b) { return j.at(a).at(b).get<double>(); };
+  auto has = [&](const char* k) {
+    return j.contains("sonine") && j["sonine"].contains(k) && j["sonine"][k]["mean"].is_number();
+  };
   std::string out =
       fmt::format("DSMC ({}), N = {}, nu = {:.4f}, e = {}, F = {:.5g}, {} data sets\n",
                   j["dsmc"]["kernel"].get<std::string>(), j["n_particles"].get<int64_t>(),
                   j["volume_fraction"].get<double>(), j["restitution"].get<double>(),
                   j["noise_strength"].get<double>(), j["samples"].get<int64_t>());
-  out += fmt::format("  temperature          {:.5f} +- {:.5f} (target {:.4g})\n",
-                     num("temperature", "mean"), num("temperature", "std"),
-                     num("temperature", "target"));
-  out += fmt::format("  collision frequency  {:.5f} +- {:.5f} (theory {:.5f})\n",
-                     num("collision_frequency", "mean"), num("collision_frequency", "std"),
-                     num("collision_frequency", "enskog"));
-  if (j.value("protocol", "") == "cooling" && j["sonine"]["a2"]["mean"].is_number()) {
-    out += fmt::format(
-        "  HCS scaling state: a2 = {:.5f} +- {:.5f} (s.e.), a3 = {:.5f}; theory: van Noije-Ernst "
-        "{:.5f}, two-term {:.5f} / {:.5f}\n",
-        j["sonine"]["a2"]["mean"].get<double>(),
-        j["dsmc"]["sonine_standard_error"].value("a2", 0.0),
-        j["sonine"].contains("a3") ? j["sonine"]["a3"]["mean"].get<double>() : 0.0,
-        j["theory"]["a2_hcs"].get<double>(), j["theory"]["a2_hcs_two_term"].get<double>(),
-        j["theory"]["a3_hcs_two_term"].get<double>());
-  } else if (j.contains("sonine") && j["sonine"]["a2"]["mean"].is_number()) {
-    const auto& t = j["theory"];
-    out += fmt::format(
-        "  a2 (Eq. 20)          {:.5f} +- {:.5f} (s.e.; std {:.5f})\n"
-        "    theory: van Noije-Ernst {:.5f}, two-term {:.5f} (nonlinear {:.5f}), "
-        "MM Eq. 16 {:.5f}, MM exact {:.5f}\n",
-        j["sonine"]["a2"]["mean"].get<double>(),
-        j["dsmc"]["sonine_standard_error"].value("a2", 0.0), j["sonine"]["a2"]["std"].get<double>(),
-        t["a2_hs"].get<double>(), t["a2_two_term"].get<double>(),
-        t["a2_two_term_nonlinear"].get<double>(), t["a2_mm"].get<double>(),
-        t["a2_mm_exact"].get<double>());
+  out += measure::blocking_line("temperature", j["temperature"],
+                                fmt::format(" target {:.4g}", num("temperature", "target")));
+  out +=
+      measure::blocking_line("collision frequency", j["collision_frequency"],
+                             fmt::format(" Enskog {:.5f}", num("collision_frequency", "enskog")));
+  const auto& t = j["theory"];
+  if (j.value("protocol", "") == "cooling" && has("a2")) {
+    out += measure::blocking_line(
+        "a2 (Eq. 20), HCS", j["sonine"]["a2"],
+        fmt::format(" van Noije-Ernst {:.5f}, two-term {:.5f}", t["a2_hcs"].get<double>(),
+                    t["a2_hcs_two_term"].get<double>()));
+    if (has("a3"))
+      out += measure::blocking_line(
+          "a3 (Eq. 20), HCS", j["sonine"]["a3"],
+          fmt::format(" two-term {:.5f}", t["a3_hcs_two_term"].get<double>()));
+  } else if (has("a2")) {
+    out += measure::blocking_line(
+        "a2 (Eq. 20)", j["sonine"]["a2"],
+        fmt::format(" van Noije-Ernst {:.5f}, two-term {:.5f} (nonlinear {:.5f}), MM {:.5f}, "
+                    "MM exact {:.5f}",
+                    t["a2_hs"].get<double>(), t["a2_two_term"].get<double>(),
+                    t["a2_two_term_nonlinear"].get<double>(), t["a2_mm"].get<double>(),
+                    t["a2_mm_exact"].get<double>()));
+    if (has("a3")) out += measure::blocking_line("a3 (Eq. 20)", j["sonine"]["a3"]);
   }
-  if (j.contains("sonine") && j["sonine"].contains("a3") && j["sonine"]["a3"]["mean"].is_number())
-    out += fmt::format("  a3 (Eq. 20)          {:.5f} +- {:.5f} (s.e.)\n",
-                       j["sonine"]["a3"]["mean"].get<double>(),
-                       j["dsmc"]["sonine_standard_error"].value("a3", 0.0));
   out += fmt::format("  {} collisions, acceptance {:.3f}, {:.3g} collisions/s, {:.1f} s\n",
                      j["dsmc"]["collisions"].get<uint64_t>(), j["dsmc"]["acceptance"].get<double>(),
                      j["dsmc"]["collisions_per_second"].get<double>(),
                      j["dsmc"]["wall_seconds"].get<double>());
+  if (j.contains("warnings"))
+    for (const auto& w : j["warnings"]) out += "  " + w.get<std::string>() + "\n";
   return out;
 }
 

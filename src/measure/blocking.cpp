@@ -114,6 +114,15 @@ std::string blocking_warning(const std::string& name, const nlohmann::json& e) {
   return {};
 }
 
+std::string blocking_line(const std::string& label, const nlohmann::json& e,
+                          const std::string& extra) {
+  auto val = [&](const char* k) {
+    return e.contains(k) && e[k].is_number() ? e[k].get<double>() : kNaN;
+  };
+  return fmt::format("  {:<20} {:.5f} +- {:.5f} (se; std {:.5f}){}\n", label, val("mean"),
+                     val("se"), val("std"), extra);
+}
+
 namespace {
 void walk(const nlohmann::json& j, const std::string& name, std::vector<std::string>& out) {
   if (!j.is_object()) return;

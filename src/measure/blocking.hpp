@@ -42,6 +42,11 @@ nlohmann::json blocking_json(const Blocking& b);
 // converged, else "".
 std::string blocking_warning(const std::string& name, const nlohmann::json& entry);
 
+// One console line "  LABEL   mean +- se (se; std s)EXTRA" of an entry written by blocking_json:
+// the layout of `grangas run` and `grangas dsmc` summaries (missing numbers print as nan).
+std::string blocking_line(const std::string& label, const nlohmann::json& entry,
+                          const std::string& extra = "");
+
 // Every blocking entry in a summary tree (objects with "se" and "converged"), by dotted name.
 std::vector<std::string> blocking_warnings(const nlohmann::json& summary);
 

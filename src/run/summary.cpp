@@ -123,9 +123,8 @@ std::string summary_text(const nlohmann::json& j) {
   auto val = [](const nlohmann::json& e, const char* k) {
     return e.contains(k) && e[k].is_number() ? e[k].get<double>() : std::nan("");
   };
-  auto line = [&](const char* label, const nlohmann::json& e, const std::string& extra) {
-    return fmt::format("  {:<20} {:.5f} +- {:.5f} (se; std {:.5f}){}\n", label, val(e, "mean"),
-                       val(e, "se"), val(e, "std"), extra);
+  auto line = [](const char* label, const nlohmann::json& e, const std::string& extra) {
+    return measure::blocking_line(label, e, extra);
   };
   std::string out = fmt::format(
       "N = {}, nu = {:.4f}, e = {}, F = {:.5g}, {} data sets\n", j["n_particles"].get<int64_t>(),
