@@ -5,8 +5,8 @@ CannotDraw("reason") when the runs cannot feed it."""
 from dataclasses import dataclass
 from typing import Callable
 
-from grangas_plots import (fig_correlation_long, fig_correlation_short, fig_distribution,
-                           fig_sonine, fig_theory)
+from grangas_plots import (fig_collapse, fig_correlation_long, fig_correlation_short,
+                           fig_distribution, fig_sonine, fig_theory)
 
 
 @dataclass(frozen=True)
@@ -48,4 +48,7 @@ FIGURES = [
     FigureSpec(15, "contact_vs_density",
                "pre/post correlations at r = 1.053 and at contact against density",
                fig_correlation_short.fig15_contact_vs_density),
+    # Not the paper's: the collision counts near collapse (docs/collapse.md, issue 12).
+    FigureSpec(110, "approach_speed", "collisions per decade of the normal approach speed",
+               fig_collapse.fig110_approach_speed),
 ]

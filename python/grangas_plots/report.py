@@ -7,7 +7,7 @@ import os
 from pathlib import Path
 
 from grangas import theory
-from grangas_plots.report_tables import key_number_rows, parameter_rows, table
+from grangas_plots.report_tables import key_number_rows, parameter_rows, table, warning_items
 
 CSS = """
 body { font-family: sans-serif; margin: 1.2em auto; max-width: 1180px; color: #222; }
@@ -20,6 +20,7 @@ th { background: #eef2f7; } td:first-child, th:first-child { text-align: left; }
 figure { margin: 0; border: 1px solid #ddd; padding: 6px; background: #fff; }
 figure img { width: 100%; height: auto; } figcaption { font-size: 12px; }
 .note { color: #555; font-size: 11px; } .skip { color: #8a4b00; } .fail { color: #b00; }
+.warn { color: #b35c00; font-weight: bold; }
 """
 
 
@@ -45,11 +46,14 @@ def write_report(out_dir, sel, index, title=None):
              f"<h1>grangas report: {html.escape(title)}</h1>",
              "<p>Homogeneously heated granular gas after Moon, Shattuck &amp; Swift, PRE 64, "
              "031303 (2001). Methods: " + ", ".join(m.upper() for m in sel.methods) +
-             f". &nu;<sub>0</sub> = {theory.NU0:.5f} (N = 95,495 in L = 105.3). Errors are "
-             "standard deviations over the data sets (the paper's error bars).</p>",
+             f". &nu;<sub>0</sub> = {theory.NU0:.5f} (N = 95,495 in L = 105.3). Means are given "
+             "&plusmn; their standard error (blocking analysis, docs/measurements.md), with the "
+             "standard deviation over the data sets (the paper's error bars) beneath.</p>",
              "<h2>Parameters</h2>", table(*parameter_rows(runs, out_dir), "params"),
              "<h2>Key numbers against theory</h2>",
-             "<p class=\"note\">Measured mean &plusmn; std over data sets; "
+             "<p class=\"note\">Measured mean &plusmn; standard error (<span class=\"warn\">*"
+             "</span>: correlated data sets, the error from blocking; <span class=\"warn\">"
+             "&ge;</span>: no blocking plateau, a lower bound), std over data sets beneath; "
              "<span class=\"th\">blue: theory</span> (Enskog &omega; and p/(nT); a<sub>2</sub>"
              "<sup>HS</sup> of Eq. 12 with the corrected (1 &minus; e) numerator and a<sub>2"
              "</sub><sup>MM</sup> of Eq. 16). a<sub>k</sub> by Eq. 20. &beta;: exponent of the "
@@ -59,6 +63,9 @@ def write_report(out_dir, sel, index, title=None):
              "at r = &sigma; (twice the paper's &lang;c<sub>1&#8741;</sub>c<sub>2&#8741;</sub>"
              "&rang;).</p>",
              table(*key_number_rows(runs), "numbers"),
+             "<h2>Warnings</h2>",
+             ("<ul>" + "".join(warning_items(runs)) + "</ul>") if warning_items(runs)
+             else "<p class=\"note\">none</p>",
              "<h2>Figures</h2><div class=\"figs\">"]
     parts += [_figure_html(out_dir, e) for e in index["drawn"]]
     parts.append("</div>")

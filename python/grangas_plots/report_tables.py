@@ -14,14 +14,40 @@ def num(x, digits=4):
 
 
 def pm(run, key, digits=4, err_key=None):
-    """'mean ± std' of a {mean, std} summary entry (or value ± err_key)."""
-    if err_key is None:
-        mean, std = run.number(f"{key}.mean"), run.number(f"{key}.std")
-    else:
-        mean, std = run.number(key), run.number(err_key)
+    """'mean ± se' of a {mean, std, se, ...} summary entry (measure/blocking: the standard error
+    of the mean), with the spread over data sets as 'std s' beneath (the paper's error bar) and
+    a mark when the data sets are correlated (*) or the blocking found no plateau (lower bound,
+    ≥); an entry without se (older runs) shows mean ± std. With err_key: value ± err_key."""
+    if err_key is not None:
+        mean, err = run.number(key), run.number(err_key)
+        if not math.isfinite(mean):
+            return "&mdash;"
+        return f"{num(mean, digits)} &plusmn; {num(err, 2)}"
+    mean, std, se = (run.number(f"{key}.{k}") for k in ("mean", "std", "se"))
     if not math.isfinite(mean):
         return "&mdash;"
-    return f"{num(mean, digits)} &plusmn; {num(std, 2)}"
+    if not math.isfinite(se):
+        return f"{num(mean, digits)} &plusmn; {num(std, 2)} <span class=\"note\">(std)</span>"
+    mark = ""
+    if run.value(f"{key}.converged", True) is False:
+        mark = '<span class="warn" title="blocking found no plateau: se is a lower bound">&ge;</span>'
+    elif run.value(f"{key}.correlated", False):
+        tau = run.number(f"{key}.tau_int")
+        mark = f'<span class="warn" title="correlated data sets, tau_int = {num(tau, 2)}">*</span>'
+    return (f"{num(mean, digits)} &plusmn; {mark}{num(se, 2)}"
+            f'<br><span class="note">std {num(std, 2)}</span>')
+
+
+def run_warnings(run):
+    """The warnings of a run's summary.json (correlated data sets, blocking without a plateau,
+    guarded fraction above 1 %); for a summary without the list, the guarded-fraction check."""
+    warnings = run.value("warnings")
+    if isinstance(warnings, list):
+        return [str(w) for w in warnings]
+    guarded = run.number("collapse.guarded_fraction")
+    if math.isfinite(guarded) and guarded > 0.01:
+        return [f"warning: {100 * guarded:.2f} % of the collisions were guarded"]
+    return []
 
 
 def theory_line(text):
@@ -53,6 +79,7 @@ def parameter_rows(runs, out_dir):
 
 def key_number_rows(runs):
     head = ["run", "e", "&nu;/&nu;<sub>0</sub>", "T", "&omega; (Enskog)", "p/(nT) (Enskog)",
+            "guarded",
             "a<sub>2</sub> (a<sub>2</sub><sup>HS</sup>, a<sub>2</sub><sup>MM</sup>)",
             "a<sub>3</sub>", "a<sub>4</sub>", "a<sub>5</sub>", "tail &beta;", "&alpha;",
             "contact pre / post"]
@@ -74,6 +101,7 @@ def key_number_rows(runs):
             pm(r, "temperature") + theory_line(f"target {num(r.number('temperature.target'))}"),
             pm(r, "collision_frequency") + theory_line(f"{num(omega_e)} (ratio {num(ratio, 4)})"),
             pm(r, "pressure") + theory_line(num(z_e)),
+            _guarded(r),
             pm(r, "sonine.a2", 3) + theory_line(f"{num(a2_hs, 3)}, {num(a2_mm, 3)}"),
             pm(r, "sonine.a3", 2), pm(r, "sonine.a4", 2), pm(r, "sonine.a5", 2),
             pm(r, "tail.beta", 3, "tail.beta_err") + theory_line("3/2 (van Noije-Ernst)"),
@@ -83,6 +111,21 @@ def key_number_rows(runs):
             pm(r, "correlation.contact_post", 3, "correlation.contact_post_std"),
         ])
     return head, rows
+
+
+def _guarded(run):
+    """The fraction of collisions made elastic by the guard (warned above 1 %)."""
+    g = run.number("collapse.guarded_fraction")
+    if not math.isfinite(g):
+        return "&mdash;"
+    text = f"{100 * g:.2g} %"
+    return f'<span class="warn">{text}</span>' if g > 0.01 else text
+
+
+def warning_items(runs):
+    """<li> items 'run: warning' for every warning of every run."""
+    return [f'<li class="warn">{html.escape(r.path.name)}: {html.escape(w)}</li>'
+            for r in runs for w in run_warnings(r)]
 
 
 def table(head, rows, css_class):

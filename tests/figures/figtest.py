@@ -11,12 +11,13 @@ import h5py
 import numpy as np
 
 SKIP = 77
-ALL_FIGURES = set(range(1, 16))
+ALL_FIGURES = set(range(1, 16)) | {110}  # 110: approach speeds (docs/collapse.md)
 NAMES = {1: "fig01_a2_theory", 2: "fig02_distribution", 3: "fig03_deviation", 4: "fig04_a2_vs_e",
          5: "fig05_sonine_vs_e", 6: "fig06_sonine_series", 7: "fig07_a2_vs_density",
          8: "fig08_a4_vs_density", 9: "fig09_tails", 10: "fig10_long_range_by_e",
          11: "fig11_long_range_by_density", 12: "fig12_short_range_pre",
-         13: "fig13_short_range_post", 14: "fig14_contact_vs_e", 15: "fig15_contact_vs_density"}
+         13: "fig13_short_range_post", 14: "fig14_contact_vs_e", 15: "fig15_contact_vs_density",
+         110: "fig110_approach_speed"}
 
 
 def args():

@@ -1,11 +1,11 @@
-"""`grangas figures RUN`: one run feeds Figs. 1-4, 6, 9, 10, 12, 13; the sweeps (5, 7, 8, 11,
+"""`grangas figures RUN`: one run feeds Figs. 1-4, 6, 9, 10, 12, 13 and 110 (approach speeds); the sweeps (5, 7, 8, 11,
 14, 15) are reported by name with the reason and the command still succeeds; the plotted numbers
 are those of results.h5 / summary.json. Also: a directory without runs is an input error."""
 import shutil
 
 from figtest import args, check, check_figures, run, sweep_dir
 
-DRAWN = {1, 2, 3, 4, 6, 9, 10, 12, 13}
+DRAWN = {1, 2, 3, 4, 6, 9, 10, 12, 13, 110}
 
 
 def main():
