@@ -1,0 +1,115 @@
+"""Tables of runs for the reproduction table (docs/reproduction/README.md).
+
+A *table* is a CSV with one row per run and the numbers of its summary.json flattened to dotted
+names (``sonine.a2.mean``, ``tail.beta``, ...), as ``grangas sweep`` writes sweep.csv
+(docs/sweep.md). ``collect(dirs)`` makes one from run directories (a ``grangas reproduce``
+output, a sweep), so that a committed table, not the run directories, is what the reproduction
+table is generated from. Rows of any such CSV are read back by ``read_table``.
+"""
+import csv
+import json
+import math
+from pathlib import Path
+
+# Columns kept by collect (the reproduction table needs no others); a prefix keeps a subtree.
+KEEP = ("point", "method", "status", "restitution", "volume_fraction", "n_particles",
+        "samples", "data_sets", "box_length", "temperature.", "collision_frequency.",
+        "sonine.", "tail.", "correlation.", "theory.a2_", "theory.a3_", "collapse.guarded",
+        "collapse.tc_fraction")
+
+
+def _flatten(node, prefix, out):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            _flatten(v, f"{prefix}.{k}" if prefix else k, out)
+    elif isinstance(node, bool):
+        out[prefix] = int(node)
+    elif isinstance(node, (int, float, str)) or node is None:
+        out[prefix] = node
+
+
+def _kept(name):
+    return any(name == k or (k.endswith(".") and name.startswith(k)) or
+               (k.endswith("_") and name.startswith(k)) for k in KEEP)
+
+
+def _run_dirs(root, depth=3):
+    root = Path(root)
+    if (root / "summary.json").is_file():
+        yield root
+    elif depth > 0 and root.is_dir():
+        for sub in sorted(p for p in root.iterdir() if p.is_dir()):
+            yield from _run_dirs(sub, depth - 1)
+
+
+def collect(dirs):
+    """Rows (dicts) of the finished runs (status ok) at or below dirs, sorted by name."""
+    rows = []
+    for d in dirs:
+        for run in _run_dirs(d):
+            s = json.loads((run / "summary.json").read_text())
+            if s.get("status", "ok") != "ok":
+                continue
+            flat = {}
+            _flatten(s, "", flat)
+            row = {k: v for k, v in flat.items() if _kept(k)}
+            row["point"] = run.name.removesuffix(".out")
+            row.setdefault("method", "md")
+            rows.append(row)
+    rows.sort(key=lambda r: (r["method"], r["point"]))
+    return rows
+
+
+def write_table(rows, path):
+    cols = sorted({k for r in rows for k in r}, key=lambda k: (k != "point", k != "method", k))
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols, lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r.get(k) is None else
+                            (repr(r[k]) if isinstance(r[k], float) else r[k])) for k in cols})
+
+
+class Row(dict):
+    """One run of a table: numbers by dotted name (NaN when absent or empty)."""
+
+    def num(self, key):
+        v = self.get(key, "")
+        try:
+            return float(v) if v not in ("", None) else math.nan
+        except ValueError:
+            return math.nan
+
+    @property
+    def method(self):
+        return (self.get("method") or "md").lower()
+
+    @property
+    def e(self):
+        return self.num("restitution")
+
+    @property
+    def nu(self):
+        return self.num("volume_fraction")
+
+    @property
+    def n(self):
+        return self.num("n_particles")
+
+    def sets(self):
+        m = self.num("samples")
+        return m if math.isfinite(m) else self.num("data_sets")
+
+    def mean_se(self, key):
+        """(mean, standard error) of a summary entry: its blocking se, else std/sqrt(M)."""
+        mean, se = self.num(f"{key}.mean"), self.num(f"{key}.se")
+        if not math.isfinite(se):
+            se = self.num(f"{key}.std") / math.sqrt(max(self.sets(), 1.0))
+        return mean, se
+
+
+def read_table(path):
+    """The ok rows of a CSV table (collect's or a sweep.csv)."""
+    with open(path, newline="") as f:
+        rows = [Row(r) for r in csv.DictReader(f)]
+    return [r for r in rows if (r.get("status") or "ok") == "ok"]

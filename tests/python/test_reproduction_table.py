@@ -1,0 +1,87 @@
+"""The reproduction table (python/grangas_plots/reproduction*.py, docs/reproduction/README.md):
+generated from the small committed fixture tables, its numbers are those the fixture implies
+(worked out by hand below), and the committed docs/reproduction/table.md is exactly what the
+committed tables give (so it cannot drift from the data)."""
+import json
+import math
+import os
+from pathlib import Path
+
+import pytest
+
+from grangas_plots import reproduction
+from grangas_plots.reproduction_data import read_table
+from grangas_plots.reproduction_density import extrapolate, scan
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = Path(__file__).resolve().parent / "data"
+PAPER = DATA / "reproduction_paper_set.csv"
+DENSITY = DATA / "reproduction_density.csv"
+
+
+def lines_of(tmp_path):
+    out = tmp_path / "table.md"
+    assert reproduction.main(["table", "--paper-set", str(PAPER), "--density", str(DENSITY),
+                              "--figure", str(tmp_path / "scan.png"), "--out", str(out)]) == 0
+    text = out.read_text()
+    _, lines = reproduction.markdown(read_table(PAPER), read_table(DENSITY), [])
+    return text, {ln["statement"].split(" (")[0][:40]: ln for ln in lines}, lines
+
+
+def test_fixture_numbers(tmp_path):
+    text, _, lines = lines_of(tmp_path)
+    assert (tmp_path / "scan.png").stat().st_size > 10000
+    # a2 = 0.004 at e = 0.7 and -0.0098 at 0.9: zero at 0.7 + 0.2 * 0.004 / 0.0138.
+    cross = next(l for l in lines if "changes sign" in l["statement"])
+    assert f"{0.7 + 0.2 * 0.004 / 0.0138:.3g}" in cross["grangas"] and cross["verdict"] == "agrees"
+    # a4/a2 = 0.036/0.12 = 0.3.
+    a4 = next(l for l in lines if "a4^MD is about 30 %" in l["statement"])
+    assert "a4/a2 = 0.3 ±" in a4["grangas"] and a4["verdict"] == "agrees"
+    # e = 0.9, a2 = -0.0098: 1 + a2 S2(c^2) = 0 at c = 4.1.
+    neg = next(l for l in lines if "f^s(c) < 0" in l["statement"])
+    assert "c = 4.1" in neg["grangas"] and neg["verdict"] == "agrees"
+    # The fixture's boxes are 30 sigma: alpha cannot be compared with the paper's.
+    alpha = next(l for l in lines if "0.2 < α < 0.3" in l["statement"])
+    assert alpha["verdict"] == "not comparable"
+    # Two densities at e = 0.5 in the paper set are too few for a slope: said so.
+    assert any(l["verdict"] == "not comparable" and "e = 0.5" in l["statement"] for l in lines)
+    assert "| **disagrees** |" in text and text.count("\n| ") == len(lines) + 1
+
+
+def test_density_extrapolation_is_exact_on_a_quadratic():
+    rows = read_table(DENSITY)
+    assert all(r.get("status") == "ok" for r in rows)  # the pending point is dropped
+    pts = scan(rows, 0.5)
+    assert len(pts) == 6
+    a0, s0, a1, _, chi, coef = extrapolate(pts)
+    # Raw a2 = 0.014 + 0.05 nu + 0.1 nu^2 at N = 2000; the finite-N bias -2/(3N + 2) is removed.
+    assert a0 == pytest.approx(0.014 + 2 / 6002, abs=1e-12)
+    assert coef[1] == pytest.approx(0.05, abs=1e-9) and chi < 1e-12
+    _, lines = reproduction.markdown([], rows, [])
+    limit = next(l for l in lines if "ν → 0" in l["statement"])
+    assert limit["verdict"] == "agrees"  # the DSMC row, 0.014 raw at N = 2000, is the limit
+    few = next(l for l in lines if "few percent" in l["statement"])
+    nu0 = 95495 * math.pi / (6.0 * 105.3 ** 3)
+    excess = (0.05 * nu0 + 0.1 * nu0 ** 2) / (0.014 + 2 / 6002)
+    assert f"{100 * excess:+.3g}" in few["grangas"] and few["verdict"] == "disagrees"
+
+
+def test_committed_table_is_what_the_committed_tables_give(tmp_path):
+    spec_file = ROOT / "docs" / "reproduction" / "table_sources.json"
+    if not spec_file.is_file():
+        pytest.skip("no committed reproduction table yet")
+    spec = json.loads(spec_file.read_text())
+    out = tmp_path / "table.md"
+    cwd = os.getcwd()
+    os.chdir(ROOT)  # the table names its sources relative to the repository
+    try:
+        args = ["table", "--paper-set", spec["paper_set"], "--density", *spec["density"],
+                "--out", str(out)]
+        if spec.get("figure"):
+            args += ["--figure", str(tmp_path / Path(spec["figure"]).name)]
+        assert reproduction.main(args) == 0
+    finally:
+        os.chdir(cwd)
+    committed = (ROOT / "docs" / "reproduction" / "table.md").read_text()
+    assert out.read_text() == committed, "docs/reproduction/table.md differs from its tables: " \
+        "regenerate it with docs/reproduction/README.md's command"
