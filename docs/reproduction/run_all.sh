@@ -1,6 +1,7 @@
 #!/bin/bash
-# The runs behind docs/reproduction/ (issue 12), in the order they were run on 2 shared cores,
-# niced; OUT is scratch space (only the tables made from it are committed). About 25 CPU-minutes.
+# The runs behind docs/reproduction/ (issue 12), niced; OUT is scratch space (only the tables
+# made from it are committed, docs/reproduction/README.md). Estimated ~25 CPU-minutes. (In the
+# session that made the tables, step 1 ran alongside steps 2-4, each started by hand.)
 #   bash docs/reproduction/run_all.sh GRANGAS_EXE OUT
 set -eu
 exe=$1 out=$2 here=$(cd "$(dirname "$0")" && pwd)
@@ -25,4 +26,4 @@ for model in guard tc; do
 done
 $n "$exe" sweep -j 1 "$here/density_scan/sweep_e0.1.toml" --out "$out/scan_e0.1" || true
 # 4. The paper's state points, quick variant (N = 8000, 20 data sets).
-$n "$exe" reproduce --quick -j 2 --out "$out/quick"
+$n "$exe" reproduce --quick -j 1 --out "$out/quick"

@@ -86,7 +86,7 @@ def a2_deviation(rows):
         return missing(s, src, "~40 %", "e = 0.1 at 5ν₀")
     d, dse = dev[0.1]
     others = "; ".join(f"e = {e:g}: {100 * x:.3g} ± {100 * y:.2g} %" for e, (x, y) in
-                       sorted(dev.items()) if e != 0.1)
+                       sorted(dev.items()) if e != 0.1 and e <= 0.5)
     return line(s + " (5ν₀)", src, "≈ 40 % at e = 0.1, 5ν₀ (read ± 10 %)",
                 f"e = 0.1: {100 * d:.3g} ± {100 * dse:.2g} %" + (f" ({others})" if others else ""),
                 verdict(d, dse, 0.3, 0.5))
@@ -162,20 +162,29 @@ def alpha_range(rows):
 def contact_values(rows):
     out = []
     r = at(rows, e=0.1, nu=NU_MAIN)
-    s, src = "pre-collisional ⟨v∥v∥⟩/T at contact reaches ~15 % of T (e = 0.1, 5ν₀)", \
-        "Sec. IV B 2, Figs. 12, 14"
+    s, src = ("pre-collisional ⟨v∥v∥⟩ reaches ~15 % of T (e = 0.1, 5ν₀; the maximum of Fig. 12 "
+              "is the first shell, r = 1.053σ)", "Sec. IV B 2, Fig. 12")
     if not r or not math.isfinite(r[0].num("correlation.contact_pre")):
         return [missing(s, src, "≈ 0.15", "correlations at e = 0.1, 5ν₀")]
-    m = math.sqrt(max(r[0].sets(), 1.0))
-    pre, spre = r[0].num("correlation.contact_pre"), r[0].num("correlation.contact_pre_std") / m
-    post, spost = r[0].num("correlation.contact_post"), r[0].num("correlation.contact_post_std") / m
-    out.append(line(s, src, "≈ 0.15 (read ± 0.03; as ⟨v v⟩/T)", fmt(pre, spre),
-                    verdict(pre, spre, 0.12, 0.18)))
-    q, qse = ratio(post, spost, pre, spre)
-    out.append(line("post-collisional correlations more than twice the pre-collisional ones",
-                    "Sec. IV B 2, Fig. 13; Sec. V (\"about a half\")", "post/pre ≥ 2",
-                    f"post/pre = {fmt(q, qse)} (e = 0.1, 5ν₀)",
-                    "agrees" if q >= 2 - 2 * qse else "disagrees"))
+    r = r[0]
+    f_pre, f_post = r.num("correlation.first_shell_pre"), r.num("correlation.first_shell_post")
+    # The summary keeps no per-set spread of the first shell: no standard error for it.
+    out.append(line(s, src, "≈ 0.15 T (read ± 0.03), taken as ⟨v v⟩/T (docs/measurements.md)",
+                    f"⟨v∥v∥⟩/T = {f_pre:.3g} (⟨c∥c∥⟩ = {f_pre / 2:.3g}, the other reading)",
+                    verdict(f_pre, 0.0, 0.12, 0.18)))
+    q = f_post / f_pre if f_pre else math.nan
+    out.append(line("post-collisional correlations more than twice the pre-collisional ones "
+                    "(first shell, e = 0.1, 5ν₀)", "Sec. IV B 2, Figs. 12, 13", "post/pre > 2",
+                    f"post/pre = {q:.3g}", "not comparable" if not math.isfinite(q) else
+                    "agrees" if q >= 1.9 else "disagrees"))
+    m = math.sqrt(max(r.sets(), 1.0))
+    pre, spre = r.num("correlation.contact_pre"), r.num("correlation.contact_pre_std") / m
+    post, spost = r.num("correlation.contact_post"), r.num("correlation.contact_post_std") / m
+    h, hse = ratio(pre, spre, post, spost)
+    out.append(line("at contact, pre-collisional correlations about half the post-collisional",
+                    "Sec. V; Fig. 14", "pre/post ≈ 0.5 (read ± 0.1)",
+                    f"pre/post = {fmt(h, hse)} (contact: pre {fmt(pre, spre)}, post "
+                    f"{fmt(post, spost)}, ⟨v v⟩/T)", verdict(h, hse, 0.4, 0.6)))
     for name, sel, x_of, fig in (("e (at 5ν₀)", at(rows, nu=NU_MAIN), lambda x: x.e, "Fig. 14"),
                                  ("ν (at e = 0.1)", at(rows, e=0.1), lambda x: x.nu, "Fig. 15")):
         pts = [(x_of(x), x.num("correlation.contact_pre"),

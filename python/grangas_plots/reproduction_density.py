@@ -71,8 +71,8 @@ def density_lines(rows, theory_rows=()):
                         f"{fmt(a0, s0)} (quadratic fit, χ²/dof {chi:.2g})",
                         _limit_verdict(a0, s0, d, two)))
         excess, ese = a1 / a0 - 1, abs(a1 / a0) * math.hypot(s1 / a1, s0 / a0)
-        base = d[0] if d else two
-        vs_b, vs_se = a1 / base - 1, abs(s1 / base)
+        base, bse = d if d else (two, 0.0)
+        vs_b, vs_se = a1 / base - 1, abs(a1 / base) * math.hypot(s1 / a1, bse / base)
         out.append(line(f"at ν₀ = 4.29 %, a2^MD deviates \"by only few percent\" from theory "
                         f"(e = {e})", "Sec. IV A, Fig. 7; " + src,
                         "a few percent",
