@@ -134,6 +134,29 @@ TEST(DsmcUnit, RunWritesTheMdOutputs) {
   EXPECT_DOUBLE_EQ(j["theory"]["a2_hs"].get<double>(), theory::a2_hs(3, 0.5));
   EXPECT_TRUE(j["theory"]["a2_two_term"].is_number());
   EXPECT_EQ(j["dsmc"]["kernel"], "hard_spheres");
+  // Error bars as the MD's (measure/blocking): every entry has se, tau_int and the flags; with
+  // M = 3 < 8 data sets no blocking level can confirm a plateau, so each entry is unconverged
+  // and warned about in summary.json, run.log and the console text.
+  for (const nlohmann::json* e : {&j["temperature"], &j["temperature"]["snapshot"],
+                                  &j["collision_frequency"], &j["sonine"]["a2"]}) {
+    for (const char* k : {"mean", "std", "se", "se_err", "tau_int", "correlated", "converged"})
+      EXPECT_TRUE(e->contains(k)) << k;
+    EXPECT_FALSE((*e)["converged"].get<bool>());
+  }
+  EXPECT_EQ(j["dsmc"]["sonine_standard_error"]["a2"], j["sonine"]["a2"]["se"]);
+  std::ifstream log_in(std::filesystem::path(dir) / "run.log");
+  const std::string log((std::istreambuf_iterator<char>(log_in)), {});
+  for (const char* name : {"temperature", "collision_frequency", "sonine.a2"}) {
+    const std::string w =
+        "warning: " + std::string(name) + ": the blocking analysis found no plateau";
+    bool listed = false;
+    for (const auto& x : j["warnings"]) listed |= x.get<std::string>().rfind(w, 0) == 0;
+    EXPECT_TRUE(listed) << name;
+    EXPECT_NE(log.find(w), std::string::npos) << name;
+  }
+  const std::string text = dsmc_summary_text(j);
+  EXPECT_NE(text.find("(se; std"), std::string::npos) << text;
+  EXPECT_NE(text.find("warning: sonine.a2:"), std::string::npos) << text;
   EXPECT_EQ(parse_config([&] {
               std::ifstream t(std::filesystem::path(dir) / "config.toml");
               return std::string(std::istreambuf_iterator<char>(t), {});
