@@ -12,6 +12,7 @@ PKGS=(
   # the Python package grangas (docs/python.md): bindings, its readers' targets, its tests
   pybind11-dev python3-pybind11 python3-dev python3-tqdm python3-pandas python3-xarray
   python3-gsd python3-ase python3-pytest python3-nbclient python3-nbformat python3-ipykernel
+  python3-h5netcdf  # xarray's default engine for results.h5 (tests/python/test_xarray.py)
   chromium  # headless browser of tests/figures/test_report_chromium.py (report.html renders)
 )
 missing=()

@@ -35,10 +35,22 @@ void put_run_scalars(h5::File& f, const nlohmann::json& extra) {
   }
 }
 
-// One curve: its datasets carry the attributes, and dimension scales tie them to the data set
-// index (rows of per_set) and to the curve's axis (when the lengths agree).
+// A 1D int64 dimension scale 0..n-1 named `name` in group `g`, with its meta.
+void put_index_scale(h5::File& f, const std::string& g, const std::string& name, size_t n,
+                     const measure::Meta& meta) {
+  std::vector<double> index(n);
+  for (size_t i = 0; i < n; ++i) index[i] = double(i);
+  f.write_1d_int(g, name, index);
+  f.make_scale(g + "/" + name, name);
+  put_meta(f, g + "/" + name, meta);
+}
+
+// One curve: its datasets carry the attributes, and every axis of every dataset has a dimension
+// scale in the curve group itself. netCDF-4 readers (xarray's h5netcdf) look a dimension up by
+// its scale's name in the dataset's group and its ancestors, but attach as coordinates only the
+// scales of the group opened, so the curve group holds copies of its axis and data set index.
 void put_curve(h5::File& f, const measure::ResultCurve& c, size_t data_sets,
-               const std::map<std::string, size_t>& axis_sizes) {
+               const std::map<std::string, const measure::ResultAxis*>& axes) {
   const std::string g = c.group + "/" + c.name;
   if (c.integer) {
     f.write_2d_int(g, "per_set", c.per_set);
@@ -57,20 +69,38 @@ void put_curve(h5::File& f, const measure::ResultCurve& c, size_t data_sets,
   f.attr_string(g + "/std", "std_is", std_is);
   f.attr_string(g + "/count", "quantity", "data sets contributing to each entry");
   f.attr_string(g + "/count", "units", "1");
-  if (c.per_set.size() == data_sets && data_sets > 0) {
-    f.attach_scale(g + "/per_set", "data_sets/data_set", 0);
+  // Rows of per_set: the data set index, or (pooled_counts: one row) a row index.
+  const bool per_data_set = c.per_set.size() == data_sets && data_sets > 0;
+  const std::string rows = per_data_set ? "data_set" : "row";
+  put_index_scale(f, g, rows, c.per_set.size(),
+                  per_data_set ? measure::Meta{"data set index, in time order", "1", "Sec. II"}
+                               : measure::Meta{"row of per_set (pooled over data sets)", "1", ""});
+  // Columns: a copy of the group's axis when the lengths agree, else an entry index.
+  const auto it = axes.find(c.group + "/" + c.axis);
+  const bool has_axis =
+      !c.axis.empty() && it != axes.end() && it->second->values.size() == c.mean.size();
+  const std::string col = has_axis ? c.axis : "index";
+  if (has_axis) {
+    const measure::ResultAxis& a = *it->second;
+    if (a.integer) {
+      f.write_1d_int(g, col, a.values);
+    } else {
+      f.write_1d(g, col, a.values);
+    }
+    f.make_scale(g + "/" + col, col);
+    put_meta(f, g + "/" + col, a.meta);
+  } else {
+    put_index_scale(f, g, col, c.mean.size(), {"entry index (the curve has no axis)", "1", ""});
   }
-  const std::string axis = c.group + "/" + c.axis;
-  const auto it = axis_sizes.find(axis);
-  if (c.axis.empty() || it == axis_sizes.end() || it->second != c.mean.size()) return;
-  for (const char* d : {"mean", "std", "count"}) f.attach_scale(g + "/" + d, axis, 0);
-  if (!c.per_set.empty()) f.attach_scale(g + "/per_set", axis, 1);
+  for (const char* d : {"mean", "std", "count"}) f.attach_scale(g + "/" + d, g + "/" + col, 0);
+  f.attach_scale(g + "/per_set", g + "/" + rows, 0);
+  f.attach_scale(g + "/per_set", g + "/" + col, 1);
 }
 
 void write_contents(h5::File& f, const measure::ResultSet& rs, const std::string& config_toml,
                     const nlohmann::json& extra) {
   f.attr_string("", "format", "grangas results");
-  f.attr_int("", "format_version", 2);
+  f.attr_int("", "format_version", 3);
   f.attr_string("", "paper", "S. J. Moon, M. D. Shattuck, J. B. Swift, PRE 64, 031303 (2001)");
   f.attr_string("", "summary_json", rs.summary.dump());
   f.write_string("", "config_toml", config_toml);
@@ -79,12 +109,9 @@ void write_contents(h5::File& f, const measure::ResultSet& rs, const std::string
   // The data set index: the rows of every per_set that has one row per data set.
   size_t data_sets = 0;
   for (const auto& c : rs.curves) data_sets = std::max(data_sets, c.per_set.size());
-  std::vector<double> index(data_sets);
-  for (size_t i = 0; i < data_sets; ++i) index[i] = double(i);
-  f.write_1d_int("data_sets", "data_set", index);
-  f.make_scale("data_sets/data_set", "data_set");
-  put_meta(f, "data_sets/data_set", {"data set index, in time order", "1", "Sec. II"});
-  std::map<std::string, size_t> axis_sizes;
+  put_index_scale(f, "data_sets", "data_set", data_sets,
+                  {"data set index, in time order", "1", "Sec. II"});
+  std::map<std::string, const measure::ResultAxis*> axes;
   for (const auto& a : rs.axes) {
     if (a.integer) {
       f.write_1d_int(a.group, a.name, a.values);
@@ -93,9 +120,9 @@ void write_contents(h5::File& f, const measure::ResultSet& rs, const std::string
     }
     f.make_scale(a.group + "/" + a.name, a.name);
     put_meta(f, a.group + "/" + a.name, a.meta);
-    axis_sizes[a.group + "/" + a.name] = a.values.size();
+    axes[a.group + "/" + a.name] = &a;
   }
-  for (const auto& c : rs.curves) put_curve(f, c, data_sets, axis_sizes);
+  for (const auto& c : rs.curves) put_curve(f, c, data_sets, axes);
   for (const auto& s : rs.scalars) {
     f.write_scalar(s.group, s.name, s.value);
     put_meta(f, s.group + "/" + s.name, s.meta);

@@ -4,14 +4,16 @@
 // The file appears atomically: it is written under a temporary name in the same directory,
 // fsynced, then renamed over `path`.
 //
-// Layout, format_version 2 (docs/measurements.md):
+// Layout, format_version 3 (docs/measurements.md):
 //   /                       attrs: format, format_version, summary_json, paper
 //   /config_toml            string dataset, the resolved TOML passed in by the caller
 //   /run                    attrs: the extra scalars (integers as int64, numbers, strings)
-//   /data_sets/data_set     int64 0..M-1, the dimension scale of every per_set's first axis
+//   /data_sets/data_set     int64 0..M-1, a dimension scale (the data set index)
 //   /<group>/<axis>         1D axis datasets (c, k, r, ...), each a dimension scale
-//   /<group>/<curve>/{per_set [M x n], mean, std, count [n]}: curve dimensions tied to the
-//                           axis by dimension scales; quantity, units, equation on each dataset
+//   /<group>/<curve>/{per_set [M x n], mean, std, count [n]}: quantity, units, equation on each
+//                           dataset; every axis tied to a dimension scale in the curve group
+//                           itself (netCDF-4's rule, so xarray attaches them): data_set (or
+//                           row) for per_set's rows, a copy of <axis> (or index) for the columns
 //   /<group>/<scalar>       scalar datasets with the same attributes
 // Integers (counts, N, k) are stored as int64.
 #pragma once

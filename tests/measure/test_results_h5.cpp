@@ -128,14 +128,22 @@ TEST(ResultsH5, IntegersAndDimensionScales) {
   H5Tclose(at);
   H5Aclose(a);
   H5Gclose(run);
-  EXPECT_TRUE(attached(f, "distribution/f/mean", "distribution/c", 0));
-  EXPECT_TRUE(attached(f, "distribution/f/std", "distribution/c", 0));
-  EXPECT_TRUE(attached(f, "distribution/f/per_set", "distribution/c", 1));
-  EXPECT_TRUE(attached(f, "distribution/f/per_set", "data_sets/data_set", 0));
-  EXPECT_TRUE(attached(f, "sonine/orthogonality/mean", "sonine/k", 0));
-  EXPECT_TRUE(attached(f, "correlation/pre/mean", "correlation/r_exact", 0));
-  EXPECT_TRUE(attached(f, "correlation/parallel/per_set", "correlation/r", 1));
+  // Format 3: the scales live in the curve group (netCDF-4 attaches only those as coordinates).
+  EXPECT_TRUE(attached(f, "distribution/f/mean", "distribution/f/c", 0));
+  EXPECT_TRUE(attached(f, "distribution/f/std", "distribution/f/c", 0));
+  EXPECT_TRUE(attached(f, "distribution/f/count", "distribution/f/c", 0));
+  EXPECT_TRUE(attached(f, "distribution/f/per_set", "distribution/f/c", 1));
+  EXPECT_TRUE(attached(f, "distribution/f/per_set", "distribution/f/data_set", 0));
+  EXPECT_FALSE(attached(f, "distribution/f/mean", "distribution/c", 0));
+  EXPECT_TRUE(
+      attached(f, "distribution/pooled_counts/per_set", "distribution/pooled_counts/row", 0));
+  EXPECT_TRUE(attached(f, "sonine/orthogonality/mean", "sonine/orthogonality/k", 0));
+  EXPECT_EQ(type_class(f, "sonine/orthogonality/k"), H5T_INTEGER);
+  EXPECT_TRUE(attached(f, "correlation/pre/mean", "correlation/pre/r_exact", 0));
+  EXPECT_TRUE(attached(f, "correlation/parallel/per_set", "correlation/parallel/r", 1));
   EXPECT_FALSE(attached(f, "correlation/parallel/mean", "correlation/r_exact", 0));
+  EXPECT_TRUE(attached(f, "data_sets/temperature/mean", "data_sets/temperature/index", 0));
+  EXPECT_TRUE(attached(f, "data_sets/temperature/per_set", "data_sets/temperature/index", 1));
   hid_t d = H5Dopen2(f, "correlation/parallel/mean", H5P_DEFAULT);
   EXPECT_NE(read_string_attr(d, "equation").find("Eq. 23-25"), std::string::npos);
   H5Dclose(d);
