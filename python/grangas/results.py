@@ -1,8 +1,9 @@
 """Reading results.h5 (layout in docs/measurements.md) into numpy, xarray and pandas.
 
 A curve is a group <group>/<name> holding per_set [M x n], mean, std and count; its axis is
-the dataset its ``axis`` attribute names in the same group, or the HDF5 dimension scale
-attached to ``mean``. Scalars are 0-d datasets.
+the HDF5 dimension scale attached to ``mean`` (format 3: a copy of the axis in the curve group
+itself, or ``index`` for a curve without one; format 2: <group>/<axis>), else the dataset its
+``axis`` attribute names in <group>. Scalars are 0-d datasets.
 """
 from collections import namedtuple
 
