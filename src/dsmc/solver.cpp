@@ -145,8 +145,16 @@ Snapshot Solver::snapshot(double box_length) const {
 }
 
 void Solver::rescale(double factor) {
-  for (Vec3& v : v_) v *= factor;
-  ke_ *= factor * factor;
+  // The kinetic energy is summed again rather than scaled: free cooling rescales after every
+  // step by ~(1 + zeta dt), which would amplify any rounding in the running ke_ (updated by
+  // the collisions' dissipation only, there is no noise step to resum it) by exp(zeta t) —
+  // a long scaled run drifted to a negative ke_.
+  double s = 0;
+  for (Vec3& v : v_) {
+    v *= factor;
+    s += norm2(v);
+  }
+  ke_ = 0.5 * s;
 }
 
 }  // namespace grangas::dsmc

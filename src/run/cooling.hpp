@@ -31,8 +31,10 @@ struct CoolingPoint {
 struct CoolingAnalysis {
   double t0_temperature = 0, a2_start = 0;
   // First sample where |T / T_Haff - 1| > haff_tolerance, and where the shear-mode temperature
-  // exceeds shear_factor T_Haff; time < 0: never (the whole run followed Haff's law).
-  double haff_tolerance = 0.1, shear_factor = 4.0;
+  // exceeds shear_factor x shear_level x T_Haff; time < 0: never (the whole run followed
+  // Haff's law). shear_level is the stationary T_shear / T of the stable HCS (fluctuating
+  // hydrodynamics: 1 / (1 - (k_c / k_min)^2) below L_c, docs/cooling.md), 1 above L_c.
+  double haff_tolerance = 0.1, shear_factor = 4.0, shear_level = 1.0;
   double haff_departure_time = -1, haff_departure_collisions = -1;
   double shear_departure_time = -1, shear_departure_collisions = -1;
   double decades_followed = 0;  // log10(T0 / T) at the last sample before the departure
@@ -56,13 +58,14 @@ struct CoolingAnalysis {
 // min(0.1, total / 100) to `total`.
 std::vector<double> cooling_schedule(double total, int64_t samples);
 
-// `growth_theory`: the theory's shear-mode growth per collision per particle at k_min;
-// `n`: the number of particles (the linear-regime bound of the growth window).
-CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, double growth_theory,
-                                double n);
-
-// The theory's growth per collision per particle of T_shear / T at k_min = 2 pi / L.
+// The theory's growth per collision per particle of T_shear / T at k_min = 2 pi / L, and the
+// stationary level of T_shear / T (1 / (1 - (k_c / k_min)^2) below L_c, 1 above).
 double shear_growth_per_collision(const Config& config);
+double shear_stationary_level(const Config& config);
+
+// The analysis of a series of `config`'s run (growth and level from the functions above;
+// N bounds the linear regime of the growth window).
+CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, const Config& config);
 
 // A run of R > 1 replicas (each from its own lattice start, replica_seed): the ensemble
 // cooling.json of the run directory. Sample k is averaged over the replicas that reached it

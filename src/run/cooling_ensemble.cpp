@@ -68,8 +68,7 @@ std::string cooling_ensemble_json(const Config& config,
     for (const CoolingPoint& p : at) guarded += p.guarded;
     mean[k].guarded = guarded;
   }
-  const CoolingAnalysis an =
-      analyse_cooling(mean, shear_growth_per_collision(config), double(config.system.n_particles));
+  const CoolingAnalysis an = analyse_cooling(mean, config);
   nlohmann::json j = nlohmann::json::parse(cooling_json(config, mean, an, failure));
   j["replicas"] = reps.size();
   j["series_error"] = errors;
@@ -77,8 +76,7 @@ std::string cooling_ensemble_json(const Config& config,
   j["series_error"]["temperature_over_haff"] = haff_ratio_error;
   nlohmann::json per = nlohmann::json::array();
   for (const auto& r : reps) {
-    const CoolingAnalysis a =
-        analyse_cooling(r, an.shear_growth_theory, double(config.system.n_particles));
+    const CoolingAnalysis a = analyse_cooling(r, config);
     auto maybe = [](double x) { return x < 0 ? nlohmann::json(nullptr) : nlohmann::json(x); };
     per.push_back({{"haff_departure_collisions", maybe(a.haff_departure_collisions)},
                    {"shear_departure_collisions", maybe(a.shear_departure_collisions)},

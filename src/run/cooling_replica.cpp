@@ -195,8 +195,7 @@ std::vector<CoolingPoint> cooling_points(const ReplicaState& st, const Config& c
 
 std::string cooling_replica_json(const Config& config, const std::vector<CoolingPoint>& pts,
                                  const std::string& failure) {
-  const CoolingAnalysis an =
-      analyse_cooling(pts, shear_growth_per_collision(config), double(config.system.n_particles));
+  const CoolingAnalysis an = analyse_cooling(pts, config);
   return cooling_json(config, pts, an, failure);
 }
 

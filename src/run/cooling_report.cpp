@@ -52,10 +52,19 @@ void slope_fit(const std::vector<double>& x, const std::vector<double>& y, doubl
 
 }  // namespace
 
-CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, double growth_theory,
-                                double n) {
+double shear_stationary_level(const Config& config) {
+  const double e = config.system.restitution, nu = config.system.volume_fraction;
+  const double q = theory::shear_critical_wavenumber(e, nu, theory::a2_hcs(3, e)) /
+                   (2.0 * M_PI / config.system.box_length);
+  return q < 1 ? 1.0 / (1.0 - q * q) : 1.0;
+}
+
+CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, const Config& config) {
   CoolingAnalysis an;
+  const double growth_theory = shear_growth_per_collision(config);
+  const double n = double(config.system.n_particles);
   an.shear_growth_theory = growth_theory;
+  an.shear_level = shear_stationary_level(config);
   if (pts.empty()) return an;
   an.t0_temperature = pts.front().obs.temperature;
   an.a2_start = pts.front().obs.a2;
@@ -68,7 +77,7 @@ CoolingAnalysis analyse_cooling(const std::vector<CoolingPoint>& pts, double gro
     }
     if (an.haff_departure_time < 0) t_last = p.obs.temperature;
     if (an.shear_departure_time < 0 &&
-        p.obs.shear_temperature > an.shear_factor * p.haff_temperature) {
+        p.obs.shear_temperature > an.shear_factor * an.shear_level * p.haff_temperature) {
       an.shear_departure_time = p.time;
       an.shear_departure_collisions = p.collisions;
     }
@@ -221,6 +230,12 @@ std::string cooling_report_line(const std::filesystem::path& file) {
         a["shear_growth_per_collision"].get<double>(), a["shear_growth_error"].get<double>(),
         a["shear_growth_theory_per_collision"].get<double>());
   }
+  const std::string a2 =
+      a["scaling_samples"].get<int>() == 0
+          ? std::string("no scaling-state samples (c >= 5) before the departure")
+          : fmt::format("scaling a2 = {:.4f} +- {:.4f} (HCS theory {:.4f})",
+                        a["a2_scaling"].get<double>(), a["a2_scaling_error"].get<double>(),
+                        th["a2_hcs"].get<double>());
   const std::string haff = a["haff_departure_time"].is_null()
                                ? std::string("followed Haff's law to the end")
                                : fmt::format("left Haff's law at t = {:.6g} (c = {:.4g})",

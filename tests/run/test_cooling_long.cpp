@@ -1,8 +1,9 @@
 // tests/run/test_cooling_long.cpp — the long free-cooling validations (ctest label `long`,
 // a few minutes on 2 cores; docs/cooling.md "Tests"):
 //   ctest --test-dir build -L long -R CoolingLong --output-on-failure
-//   * the dilute HCS at N = 10,000 below L_c follows Haff's law over six decades of T within
-//     its statistical error, stays homogeneous, and its scaled a2 agrees with a longer DSMC;
+//   * the dilute HCS at N = 5,000 (L = 0.63 L_c) follows Haff's law over six decades of T
+//     within its statistical error, stays homogeneous, and its scaled a2 agrees with a DSMC
+//     four times as long as the CI one;
 //   * two bigger unstable boxes (~3 L_c, N = 16,000 at nu = 0.1 and N = 74,000 at nu = 0.05)
 //     leave the homogeneous state at the linear-stability growth rate of their shear mode.
 #include <gtest/gtest.h>
@@ -20,11 +21,11 @@ using testing_cooling::fresh_dir;
 using testing_cooling::run_cooling_json;
 using testing_cooling::unstable_runs;
 
-// e = 0.5, nu = 0.02, N = 10,000: L = 63.6 < L_c = 80; 55 collisions per particle at
-// gamma = 0.25 cool by exp(-13.8): six decades of T. 4 seeds.
+// e = 0.5, nu = 0.02, N = 5,000: L = 50.5 = 0.63 L_c (L_c = 80); 55 collisions per particle at
+// gamma = 0.25 cool by exp(-13.8): six decades of T. 8 seeds.
 TEST(CoolingLong, DiluteHcsFollowsHaffOverSixDecadesAndReachesTheDsmcA2) {
   const double e = 0.5;
-  const int seeds = 4, n = 10000;
+  const int seeds = 8, n = 5000;
   std::vector<nlohmann::json> runs;
   std::vector<std::string> dirs;
   for (int s = 1; s <= seeds; ++s) {
@@ -44,8 +45,8 @@ TEST(CoolingLong, DiluteHcsFollowsHaffOverSixDecadesAndReachesTheDsmcA2) {
     var += std::pow(j["analysis"]["a2_scaling_error"].get<double>(), 2) / (seeds * seeds);
   }
   const Config dc = parse_config(
-      "", {"system.n_particles=200000", "system.volume_fraction=0.02", "system.restitution=0.5",
-           "forcing.kind=none", "run.protocol=cooling", "run.equilibration=20", "run.data_sets=40",
+      "", {"system.n_particles=100000", "system.volume_fraction=0.02", "system.restitution=0.5",
+           "forcing.kind=none", "run.protocol=cooling", "run.equilibration=20", "run.data_sets=80",
            "run.data_set_interval=5", "measure.correlations=false"});
   const dsmc::DsmcResult d = dsmc::simulate_dsmc(dc, {});
   const double a2_dsmc = d.summary["sonine"]["a2"]["mean"].get<double>();

@@ -50,8 +50,7 @@ TEST(Run, HeatedSteadyStateHitsTargetAndBalances) {
   EXPECT_NEAR(t, 1.0, 4 * ts / std::sqrt(m) + 0.012);
   // Injected and dissipated power differ only by dK/dt; over the M intervals the sum
   // telescopes to (K_end - K_start) / (N M dt), of std sqrt(2) std(K) / (N M dt).
-  const double inj = j["energy_balance"]["injected_rate"],
-               dis = j["energy_balance"]["dissipated_rate"];
+  const double inj = j["energy_balance"]["injected_rate"], dis = j["energy_balance"]["dissipated_rate"];
   const double dt = j["time"]["data_set_interval"];
   const double k_std = 1.5 * t * std::sqrt(2.0 / 3.0 * 1000) / 1000;  // per particle
   EXPECT_NEAR(inj, dis, 4 * std::sqrt(2.0) * k_std / (dt * m));
