@@ -150,7 +150,7 @@ inline const Key<RunConfig> kRunKeys[] = {
    "relative T drift"},
   {"replicas", &RunConfig::replicas, "an integer in [1, run.data_sets]", any(),
    "independent replicas, data sets pooled"},  // range needs data_sets: config.cpp
-  // Free cooling (docs/cooling.md); its coupled checks (forcing none, e < 1, R = 1): config.cpp.
+  // Free cooling (docs/cooling.md); its coupled checks (forcing none, e < 1, R = 1 with system.initial): config.cpp.
   {"protocol", &RunConfig::protocol, "one of: steady, cooling", one_of("steady, cooling"),
    "steady | cooling"},
   {"cooling_collisions", &RunConfig::cooling_collisions,

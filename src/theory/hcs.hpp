@@ -43,17 +43,21 @@ struct HaffLaw {
 HaffLaw haff_law(double e, double nu, double t0_temperature, double a2);
 
 // Enskog shear viscosity of inelastic hard spheres in the HCS, first Sonine approximation
-// (Garzo & Dufty, PRE 59, 5895 (1999); used for the stability analysis of Garzo, PRE 72,
-// 021106 (2005)): eta = eta0 eta*, eta0 = (5 / 16) sqrt(T / pi),
+// (Garzo & Dufty, PRE 59, 5895 (1999); the stability analysis built on it is Garzo,
+// PRE 72, 021106 (2005)): eta = eta0 eta*, eta0 = (5 / 16) sqrt(T / pi),
 //   eta*   = eta_k* [1 + (4/5) nu chi (1 + e)] + (3/5) gamma*,
 //   eta_k* = [1 - (2/5)(1 + e)(1 - 3e) nu chi] / (nu_eta* - zeta*/2),
 //   nu_eta* = chi [1 - (1 - e)^2 / 4] (1 - a2/32),  zeta* = (5/12) chi (1 - e^2)(1 + 3 a2 / 16),
 //   gamma* = (128 / (5 pi)) nu^2 chi (1 + e)(1 - a2/16).
+// Garzo-Dufty write the a2 factors with their cumulant c* = 2 a2: (1 - c*/64), (1 + 3c*/32),
+// (1 - c*/32). Checked against MFIX's transcription of the paper (model GD_99) in
+// tests/theory/test_hcs.cpp; the paper's equation numbers could not be read here.
 // At e = 1 this is the elastic Enskog viscosity (1/chi)(1 + (8/5) nu chi)^2 + (768/(25 pi))
 // nu^2 chi in units of eta0.
 double shear_viscosity(double e, double nu, double temperature, double a2);
 
-// Critical wave number of the shear mode: the transverse momentum density decays as
+// Critical wave number of the shear mode (Garzo 2005; Brey, Ruiz-Montero & Cubero,
+// PRE 54, 3664 (1996) at low density): the transverse momentum density decays as
 // exp(-eta k^2 t / n) while sqrt(T) decays as exp(-zeta t / 2), so relative to the thermal
 // velocity it grows for k < k_c = sqrt(n zeta / (2 eta)) (independent of T). The smallest wave
 // number of a periodic box is 2 pi / L, hence L_c = 2 pi / k_c: larger boxes are unstable.

@@ -111,3 +111,45 @@ TEST(Hcs, CriticalBoxLength) {
   EXPECT_LT(gt::shear_mode_growth_rate(0.8, 0.1, 1.0, 0.0, 1.1 * kc), 0.0);
   EXPECT_NEAR(gt::shear_mode_growth_rate(0.8, 0.1, 1.0, 0.0, kc), 0.0, 1e-14);
 }
+
+TEST(Hcs, ShearViscosityIsGarzoDuftyInTheirNotation) {
+  // Garzo & Dufty, PRE 59, 5895 (1999), first Sonine approximation, written with their HCS
+  // cumulant c* = 2 a2 (f = f_M [1 + (c*/4)(c^4 - 5c^2 + 15/4)], c = v / sqrt(2T)) exactly as
+  // MFIX's GD_99 model transcribes it (model/calc_mu_s.f, gt_pde_gd_99):
+  //   zeta* = (5/12) chi (1 - e^2)(1 + 3c*/32),  nu_eta* = chi (1 - (1-e)^2/4)(1 - c*/64),
+  //   gamma* = (4/5)(32/pi) nu^2 chi (1+e)(1 - c*/32),
+  //   eta_k* = (1 - (2/5)(1+e)(1-3e) nu chi) / (nu_eta* - zeta*/2),
+  //   eta* = eta_k* (1 + (4/5) nu chi (1+e)) + (3/5) gamma*,  eta0 = (5/16) sqrt(T/pi).
+  const double pi = std::numbers::pi;
+  for (double e : {0.3, 0.5, 0.8, 0.95}) {
+    for (double nu : {0.02, 0.1, 0.2, 0.35}) {
+      const double c = gt::chi(nu);
+      const double cs = 32 * (1 - e) * (1 - 2 * e * e) / (81 - 17 * e + 30 * e * e * (1 - e));
+      const double zeta = 5.0 / 12 * c * (1 - e * e) * (1 + 3.0 / 32 * cs);
+      const double nu_eta = c * (1 - 0.25 * (1 - e) * (1 - e)) * (1 - cs / 64);
+      const double gamma = 0.8 * (32 / pi) * nu * nu * c * (1 + e) * (1 - cs / 32);
+      const double eta_k = (1 - 0.4 * (1 + e) * (1 - 3 * e) * nu * c) / (nu_eta - 0.5 * zeta);
+      const double eta = eta_k * (1 + 0.8 * nu * c * (1 + e)) + 0.6 * gamma;
+      const double eta0 = 5.0 / 16 * std::sqrt(2.5 / pi);  // at T = 2.5
+      EXPECT_NEAR(gt::shear_viscosity(e, nu, 2.5, gt::a2_hcs(3, e)) / eta0, eta, 1e-12 * eta)
+          << e << " " << nu;
+    }
+  }
+}
+
+TEST(Hcs, CriticalWavenumberDiluteLimitAndHandValues) {
+  // Low density (Brey, Ruiz-Montero & Cubero, PRE 54, 3664 (1996); Brey, Dufty, Kim & Santos,
+  // PRE 58, 4638 (1998)): chi -> 1 and the collisional parts vanish, eta* = 1/(nu_eta* -
+  // zeta*/2), and k_c^2 = n zeta / (2 eta) with zeta = zeta* n T / eta0 gives
+  //   k_c / n = (16 sqrt(pi) / 5) sqrt(zeta* (nu_eta* - zeta*/2) / 2).
+  const double pi = std::numbers::pi, e = 0.5, a2 = gt::a2_hcs(3, e), nu = 1e-7;
+  const double zs = 5.0 / 12 * (1 - e * e) * (1 + 3 * a2 / 16);
+  const double ne = (1 - 0.25 * (1 - e) * (1 - e)) * (1 - a2 / 32);
+  const double want = 16 * std::sqrt(pi) / 5 * std::sqrt(zs * (ne - zs / 2) / 2);  // 1.987464
+  EXPECT_NEAR(gt::shear_critical_wavenumber(e, nu, a2) / gt::number_density(nu), want,
+              1e-5 * want);  // O(nu) collisional corrections
+  // Hand (python, /usr/bin/python3 with the formulas above) values used by the cooling tests:
+  // the unstable box of test_cooling_instability (e = 0.5, nu = 0.2) and the dilute HCS.
+  EXPECT_NEAR(gt::shear_critical_box_length(0.5, 0.2, gt::a2_hcs(3, 0.5)), 7.10161522385475, 1e-9);
+  EXPECT_NEAR(gt::shear_critical_box_length(0.5, 0.02, gt::a2_hcs(3, 0.5)), 80.0205014612973, 1e-9);
+}
