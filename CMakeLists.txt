@@ -11,6 +11,7 @@ endif()
 # Bit-for-bit reproducibility: no fast-math, no FMA contraction, no -march=native.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
 set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
+include(cmake/GrangasSanitize.cmake)  # GRANGAS_SANITIZE: the asan preset
 
 option(GRANGAS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GRANGAS_BUILD_BENCH "Build the benchmarks" ON)

@@ -2,20 +2,22 @@
 # Builds the libFuzzer targets (fuzz/) with clang and runs each for SECONDS (default 15):
 #   bash scripts/fuzz.sh [SECONDS]        # CI: a short run after ctest
 #   bash scripts/fuzz.sh 3600             # a long run (docs/restart.md)
+# Without clang it skips, unless GRANGAS_FUZZ_REQUIRED=1 (CI, scripts/test.sh): then it fails.
 # Crashes, leaks, timeouts (> 10 s per input) and allocations above 512 MB fail the run;
 # the input that failed is left in build-fuzz/ as crash-* / timeout-* / oom-*.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET="${1:-15}"
 CXX_FUZZ="$(command -v clang++-14 || command -v clang++ || true)"
-if [ -z "$CXX_FUZZ" ]; then
-  echo "fuzz: skipped (clang++ not found; scripts/install-deps.sh installs clang-14)"
+skip() {
+  echo "fuzz: skipped ($1)"
+  [ "${GRANGAS_FUZZ_REQUIRED:-0}" = 1 ] && { echo "fuzz: a skip is a failure here"; exit 1; }
   exit 0
-fi
+}
+[ -n "$CXX_FUZZ" ] || skip "clang++ not found; scripts/install-deps.sh installs clang-14"
 if ! echo 'extern "C" int LLVMFuzzerTestOneInput(const char*, unsigned long) { return 0; }' |
     "$CXX_FUZZ" -x c++ -fsanitize=fuzzer - -o /tmp/grangas-fuzz-probe 2>/dev/null; then
-  echo "fuzz: skipped ($CXX_FUZZ cannot link -fsanitize=fuzzer; install libclang-rt-14-dev)"
-  exit 0
+  skip "$CXX_FUZZ cannot link -fsanitize=fuzzer; install libclang-rt-14-dev"
 fi
 rm -f /tmp/grangas-fuzz-probe
 cmake -S fuzz -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER="$CXX_FUZZ" >/dev/null

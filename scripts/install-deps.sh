@@ -7,6 +7,8 @@ PKGS=(
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev librandom123-dev
   libhdf5-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  openmpi-bin libopenmpi-dev  # mpirun sweeps and replicas on ranks (docs/sweep.md), MPI plugin
+  clang-14 libclang-rt-14-dev  # the libFuzzer targets of scripts/fuzz.sh (-fsanitize=fuzzer)
   python3-numpy python3-matplotlib python3-h5py
   python3-mdanalysis
   # the Python package grangas (docs/python.md): bindings, its readers' targets, its tests

@@ -1,18 +1,31 @@
 include(GoogleTest)
-# grangas_add_test(NAME SOURCES s1 s2 LIBS l1 l2 [LABELS long])
+# grangas_add_test(NAME SOURCES s1 s2 LIBS l1 l2 [LABELS long] [ENVIRONMENT VAR=value ...])
+# Each test gets the label ci (or LABELS) and the name of its folder (engine, io, run, ...), which
+# selects the sanitized subset of CI (scripts/asan.sh).
 function(grangas_add_test NAME)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS;ENVIRONMENT" ${ARGN})
   add_executable(${NAME} ${T_SOURCES})
   target_link_libraries(${NAME} PRIVATE ${T_LIBS} GTest::gtest_main)
   target_include_directories(${NAME} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
-  if(T_LABELS)
-    gtest_discover_tests(${NAME} PROPERTIES LABELS "${T_LABELS}" DISCOVERY_TIMEOUT 60)
-  else()
-    gtest_discover_tests(${NAME} PROPERTIES LABELS "ci" DISCOVERY_TIMEOUT 60)
+  if(NOT T_LABELS)
+    set(T_LABELS ci)
   endif()
+  get_filename_component(part ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  gtest_discover_tests(${NAME} DISCOVERY_TIMEOUT 60)
+  # gtest_discover_tests (CMake 3.25) cannot pass list-valued properties: a file that ctest reads
+  # after the discovered tests sets them on each (their names are in ${NAME}_TESTS).
+  set(props "LABELS \"${T_LABELS};${part}\"")
+  if(T_ENVIRONMENT)
+    string(APPEND props " ENVIRONMENT \"${T_ENVIRONMENT}\"")
+  endif()
+  set(f ${CMAKE_CURRENT_BINARY_DIR}/${NAME}_properties.cmake)
+  file(WRITE ${f} "if(DEFINED ${NAME}_TESTS)\n"
+                  "  set_tests_properties(\${${NAME}_TESTS} PROPERTIES ${props})\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${f})
 endfunction()
 
-foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python)
+foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python
+             scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

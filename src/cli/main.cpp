@@ -9,9 +9,11 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <string_view>
 
 #include "cli/command.hpp"
 #include "core/errors.hpp"
+#include "io/error_text.hpp"
 
 namespace {
 
@@ -20,6 +22,21 @@ std::string one_line(std::string text) {
       text.begin(), text.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
+}
+
+// CLI11 quotes the arguments it refuses whole: cut each long one (or its value after '=') to
+// io/error_text's ~80 characters.
+std::string cap_arguments(std::string message, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    std::string_view arg(argv[i]);
+    for (std::string_view part : {arg, arg.substr(std::min(arg.size(), arg.find('=') + 1))}) {
+      if (part.size() <= grangas::kMaxQuoted) continue;
+      const std::string cut = grangas::quote_value(part);
+      for (size_t at; (at = message.find(part)) != std::string::npos;)
+        message.replace(at, part.size(), cut);
+    }
+  }
+  return message;
 }
 
 int report(std::string_view kind, const std::string& message, int code) {
@@ -61,8 +78,10 @@ int main(int argc, char** argv) {
       names += (names.empty() ? "" : ", ") + c.app->get_name();
     }
     if (!known) {
-      return report("error: ", fmt::format("unknown command '{}' (commands: {})", argv[1], names),
-                    kExitInputError);
+      return report(
+          "error: ",
+          fmt::format("unknown command '{}' (commands: {})", grangas::quote_value(argv[1]), names),
+          kExitInputError);
     }
   }
 
@@ -70,7 +89,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return app.exit(e);
-    return report("error: ", fmt::format("{} (see 'grangas --help')", e.what()), kExitInputError);
+    return report(
+        "error: ", fmt::format("{} (see 'grangas --help')", cap_arguments(e.what(), argc, argv)),
+        kExitInputError);
   }
 
   try {

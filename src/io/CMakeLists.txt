@@ -10,6 +10,7 @@ set(GRANGAS_IO_SOURCES
   config_schema.cpp
   config_tables.cpp
   config_toml.cpp
+  error_text.cpp
   progress.cpp
   run_dir_lock.cpp
 )

@@ -21,6 +21,7 @@
 #include "io/config_reader.hpp"
 #include "io/config_schema.hpp"
 #include "io/config_tables.hpp"
+#include "io/error_text.hpp"
 #include "io/initial_state_file.hpp"
 
 namespace grangas {
@@ -38,20 +39,13 @@ struct SystemGiven {
   std::optional<double> box_length;
 };
 
-std::string one_line(std::string_view text) {
-  std::string out(text);
-  std::replace_if(
-      out.begin(), out.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
-  return out;
-}
-
 toml::table parse_toml(std::string_view text, std::string_view source) {
   try {
     return toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("TOML syntax error in {} at line {}, column {}: {}", source,
-                                 e.source().begin.line, e.source().begin.column,
-                                 one_line(e.description())));
+    throw InputError(fmt::format("TOML syntax error in {} at line {}, column {}: {}",
+                                 quote_value(source), e.source().begin.line,
+                                 e.source().begin.column, quote_value(e.description())));
   }
 }
 
@@ -80,7 +74,8 @@ void apply_override(toml::table& root, std::string_view item) {
   const size_t dot = path.find('.');
   if (eq == std::string_view::npos || dot == std::string_view::npos ||
       path.find('.', dot + 1) != std::string_view::npos || dot == 0 || dot + 1 == path.size()) {
-    throw InputError(fmt::format("--set '{}' must have the form table.key=value", one_line(item)));
+    throw InputError(
+        fmt::format("--set '{}' must have the form table.key=value", quote_value(item)));
   }
   const std::string table(path.substr(0, dot));
   const std::string key(path.substr(dot + 1));
@@ -289,15 +284,17 @@ Config parse_config(const std::string& toml_text, const std::vector<std::string>
 Config load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    throw InputError(fmt::format("config file '{}' cannot be read: no such file", path));
+    throw InputError(
+        fmt::format("config file '{}' cannot be read: no such file", quote_value(path)));
   }
   if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(fmt::format("config file '{}' cannot be read: it is a directory", path));
+    throw InputError(
+        fmt::format("config file '{}' cannot be read: it is a directory", quote_value(path)));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(
-        fmt::format("config file '{}' cannot be read: {}", path, std::strerror(errno)));
+    throw InputError(fmt::format("config file '{}' cannot be read: {}", quote_value(path),
+                                 std::strerror(errno)));
   }
   std::ostringstream text;
   text << in.rdbuf();

@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
 #include "io/config_schema.hpp"
+#include "io/error_text.hpp"
 
 namespace grangas::config_detail {
 
@@ -40,22 +41,19 @@ std::string type_name(const toml::node& node) {
 }  // namespace
 
 std::string describe_node(const toml::node& node) {
-  if (auto s = node.as_string()) return fmt::format("\"{}\"", s->get());
+  if (auto s = node.as_string()) return fmt::format("\"{}\"", quote_value(s->get()));
   if (auto d = node.as_floating_point()) return format_number(d->get());
   if (auto i = node.as_integer()) return fmt::format("{}", i->get());
   if (auto a = node.as_array()) {
     std::string out = "[";
-    for (size_t k = 0; k < a->size(); ++k) out += (k ? ", " : "") + describe_node(*a->get(k));
-    return out + "]";
+    size_t k = 0;  // a long array: its first elements, then "..."
+    for (; k < a->size() && out.size() <= kMaxQuoted; ++k)
+      out += (k ? ", " : "") + describe_node(*a->get(k));
+    return quote_value(out + (k < a->size() ? ", ...]" : "]"));
   }
   std::ostringstream os;
   node.visit([&os](const auto& n) { os << n; });
-  std::string text = os.str();
-  for (char& c : text) {
-    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
-  }
-  if (text.size() > 60) text = text.substr(0, 57) + "...";
-  return text;
+  return quote_value(os.str());
 }
 
 void check_top_level(const toml::table& root) {
@@ -65,12 +63,12 @@ void check_top_level(const toml::table& root) {
     for (const std::string& t : tables) known = known || key.str() == t;
     if (!known) {
       throw InputError(fmt::format("unknown {} '{}' (allowed tables: {})",
-                                   node.is_table() ? "table" : "top-level key", key.str(),
-                                   fmt::join(tables, ", ")));
+                                   node.is_table() ? "table" : "top-level key",
+                                   quote_value(key.str()), fmt::join(tables, ", ")));
     }
     if (!node.is_table()) {
-      throw InputError(fmt::format("'{}' must be a table [{}] (got {} {})", key.str(), key.str(),
-                                   type_name(node), describe_node(node)));
+      throw InputError(fmt::format("'{}' must be a table [{}] (got {} {})", quote_value(key.str()),
+                                   quote_value(key.str()), type_name(node), describe_node(node)));
     }
   }
 }
@@ -84,7 +82,7 @@ TableReader::TableReader(const toml::table& root, std::string_view name,
     for (std::string_view k : allowed_keys) known = known || key.str() == k;
     if (!known) {
       throw InputError(fmt::format("unknown key '{}.{}' (allowed keys in [{}]: {})", table_name_,
-                                   key.str(), table_name_, join(allowed_keys)));
+                                   quote_value(key.str()), table_name_, join(allowed_keys)));
     }
   }
 }

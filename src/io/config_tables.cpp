@@ -11,6 +11,7 @@
 #include "io/config_checks.hpp"
 #include "io/config_reader.hpp"
 #include "io/config_schema.hpp"
+#include "io/error_text.hpp"
 
 namespace grangas::config_detail {
 
@@ -70,7 +71,7 @@ void check_choice(const std::string& name, const std::string& v, const Check& c)
     if (rest.substr(0, comma) == v) return;
     rest = comma == std::string_view::npos ? std::string_view{} : rest.substr(comma + 2);
   }
-  throw InputError(fmt::format("{} = \"{}\" is not one of: {}", name, v, c.note));
+  throw InputError(fmt::format("{} = \"{}\" is not one of: {}", name, quote_value(v), c.note));
 }
 
 // One reader per member type; each returns whether the key was present.

@@ -10,8 +10,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/error_text.hpp"
 #include "io/h5md.hpp"
 
 namespace grangas {
@@ -19,7 +21,7 @@ namespace grangas {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
-  throw InputError(fmt::format("system.initial '{}': {}", path, why));
+  throw InputError(fmt::format("system.initial '{}': {}", quote_value(path), why));
 }
 
 std::size_t pick_frame(const std::string& path, long long frame, std::size_t frames) {
@@ -223,10 +225,16 @@ InitialSpec parse_initial_spec(const std::string& spec) {
     if (tail.size() > digits && std::all_of(tail.begin() + long(digits), tail.end(),
                                             [](char c) { return std::isdigit(c); })) {
       out.path = spec.substr(0, colon);
-      out.frame = std::stoll(tail);
+      try {
+        out.frame = std::stoll(tail);
+      } catch (const std::out_of_range&) {
+        throw InputError(fmt::format("system.initial = \"{}\": frame {} is out of range",
+                                     quote_value(spec), quote_value(tail)));
+      }
     }
   }
-  if (out.path.empty()) throw InputError("system.initial = \"" + spec + "\" names no file");
+  if (out.path.empty())
+    throw InputError("system.initial = \"" + quote_value(spec) + "\" names no file");
   return out;
 }
 

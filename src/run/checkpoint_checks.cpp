@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "io/error_text.hpp"
 #include "measure/sampler.hpp"
 #include "run/replica.hpp"
 
@@ -16,9 +17,9 @@ namespace grangas {
 
 namespace {
 
-// Error lines quote at most ~80 characters of an offending value.
+// Error lines quote at most ~80 characters of an offending value (io/error_text.hpp).
 std::string quote(const std::string& s) {
-  return s.size() <= 80 ? s : s.substr(0, 77) + "...";
+  return quote_value(s);
 }
 
 bool finite(const Vec3& v) {

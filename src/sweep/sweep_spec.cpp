@@ -11,6 +11,7 @@
 
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
+#include "io/error_text.hpp"
 
 namespace grangas {
 
@@ -77,11 +78,12 @@ std::string base_text(const toml::table& base) {
     const toml::table* t = node.as_table();
     if (t == nullptr)
       throw InputError(
-          fmt::format("base.{} must be a table such as [base.system]", std::string(table.str())));
+          fmt::format("base.{} must be a table such as [base.system]", quote_value(table.str())));
     out += fmt::format("[{}]\n", std::string(table.str()));
     for (const auto& [key, value] : *t)
-      out += fmt::format("{} = {}\n", quote(std::string(key.str())),
-                         value_text(value, fmt::format("base.{}.{}", table.str(), key.str())));
+      out += fmt::format(
+          "{} = {}\n", quote(std::string(key.str())),
+          value_text(value, quote_value(fmt::format("base.{}.{}", table.str(), key.str()))));
   }
   return out;
 }
@@ -98,11 +100,12 @@ std::vector<GridKey> grid_keys(const toml::table& grid) {
     const toml::array* a = node.as_array();
     if (a == nullptr || a->empty() || a->size() > kMaxSweepPoints)
       throw InputError(fmt::format("grid.\"{}\" must be a non-empty list of values (at most {})",
-                                   key, kMaxSweepPoints));
+                                   quote_value(key), kMaxSweepPoints));
     const size_t dot = key.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
         key.find('.', dot + 1) != std::string::npos)
-      throw InputError(fmt::format("grid key \"{}\" must have the form \"table.key\"", key));
+      throw InputError(
+          fmt::format("grid key \"{}\" must have the form \"table.key\"", quote_value(key)));
     keys.push_back({key, a, node.source().begin});
   };
   for (const auto& [k, node] : grid) {
@@ -125,20 +128,19 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
   try {
     root = toml::parse(text, source);
   } catch (const toml::parse_error& e) {
-    std::string what(e.description());
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    throw InputError(fmt::format("TOML syntax error in {} at line {}, column {}: {}", source,
-                                 e.source().begin.line, e.source().begin.column, what));
+    throw InputError(fmt::format("TOML syntax error in {} at line {}, column {}: {}",
+                                 quote_value(source), e.source().begin.line,
+                                 e.source().begin.column, quote_value(e.description())));
   }
   for (const auto& [k, node] : root)
     if (k != "base" && k != "grid")
       throw InputError(fmt::format("unknown table '{}' in {} (allowed: base, grid)",
-                                   std::string(k.str()), source));
+                                   quote_value(k.str()), quote_value(source)));
   const toml::table empty;
   const toml::table* base = root.contains("base") ? root["base"].as_table() : &empty;
   const toml::table* grid = root.contains("grid") ? root["grid"].as_table() : &empty;
   if (base == nullptr || grid == nullptr)
-    throw InputError(fmt::format("base and grid in {} must be tables", source));
+    throw InputError(fmt::format("base and grid in {} must be tables", quote_value(source)));
 
   SweepSpec spec;
   spec.text = text;
@@ -155,7 +157,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
     if (!last_names.insert(last).second) clashes.insert(last);
   }
   if (std::set<std::string>(spec.keys.begin(), spec.keys.end()).size() != spec.keys.size())
-    throw InputError(fmt::format("a grid key appears twice in {}", source));
+    throw InputError(fmt::format("a grid key appears twice in {}", quote_value(source)));
 
   std::set<std::string> names;
   for (size_t p = 0; p < total; ++p) {
@@ -169,7 +171,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
     }
     for (size_t k = 0; k < keys.size(); ++k) {
       const toml::node& v = *keys[k].values->get(index[k]);
-      const std::string where = fmt::format("grid.\"{}\"", keys[k].key);
+      const std::string where = fmt::format("grid.\"{}\"", quote_value(keys[k].key));
       pt.values.push_back(value_text(v, where));
       overrides.push_back(keys[k].key + "=" + pt.values.back());
       const std::string last = keys[k].key.substr(keys[k].key.find('.') + 1);
@@ -180,10 +182,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
     try {
       pt.config = parse_config(config_text, overrides);
     } catch (const InputError& e) {
-      throw InputError(fmt::format("sweep point '{}': {}", pt.name, e.what()));
+      throw InputError(fmt::format("sweep point '{}': {}", quote_value(pt.name), e.what()));
     }
     if (!names.insert(pt.name).second)
-      throw InputError(fmt::format("two sweep points are both named '{}'", pt.name));
+      throw InputError(fmt::format("two sweep points are both named '{}'", quote_value(pt.name)));
     const Config& c = pt.config;
     pt.cost = double(c.system.n_particles) *
               (c.run.equilibration +
@@ -195,7 +197,7 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
 
 SweepSpec load_sweep_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("sweep file '{}' cannot be read", path));
+  if (!in) throw InputError(fmt::format("sweep file '{}' cannot be read", quote_value(path)));
   std::ostringstream s;
   s << in.rdbuf();
   return parse_sweep(s.str(), "'" + path + "'");

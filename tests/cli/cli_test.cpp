@@ -79,6 +79,24 @@ TEST_F(Cli, BadCommandLinesExitTwo) {
   expect_one_line_error(run({"frobnicate"}), "frobnicate");
 }
 
+// Error lines quote at most ~80 characters of an offending argument (io/error_text.hpp).
+TEST_F(Cli, LongArgumentsAreQuotedCut) {
+  const std::string x(10000, 'x');
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"run", "--" + x},
+                                               {"run", "--no-such=" + x},
+                                               {x},
+                                               {"run", "--set", x},
+                                               {"run", "--set", "forcing.kind=" + x},
+                                               {"run", x + ".toml"},
+                                               {"theory", "--restitution", x}}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.code, 2) << r.err.substr(0, 300);
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "not one line: " << r.err.substr(0, 300);
+    EXPECT_EQ(r.err.find(std::string(81, 'x')), std::string::npos) << r.err.size();
+    EXPECT_NE(r.err.find("xxx...xxx"), std::string::npos) << r.err.substr(0, 300);
+  }
+}
+
 TEST_F(Cli, RefusesAnOutDirThatHoldsARun) {
   const fs::path out = dir_ / "old";
   fs::create_directories(out);

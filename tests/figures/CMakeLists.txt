@@ -6,7 +6,8 @@
 set(FIG_PY ${Python3_EXECUTABLE})
 set(FIG_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 set(FIG_ENV "PYTHONPATH=${PROJECT_SOURCE_DIR}/python:${GRANGAS_PYTHON_BUILD_DIR}"
-            "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg")
+            "PYTHONDONTWRITEBYTECODE=1" "MPLBACKEND=Agg"
+            ${GRANGAS_SANITIZE_PYTHON_ENV})  # asan preset: ASan runtime preloaded
 
 function(grangas_figure_test NAME SCRIPT)
   add_test(NAME figures.${NAME}

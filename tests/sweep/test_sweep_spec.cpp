@@ -115,5 +115,23 @@ TEST(SweepTable, FlattensNumbersAndDropsWallClock) {
   EXPECT_NE(csv.find("seed=2,2,failed,3,\"collapse, at t = 1\""), std::string::npos) << csv;
 }
 
+// Error lines quote at most ~80 characters of an offending value (io/error_text.hpp).
+TEST(SweepSpec, LongOffendingValuesAreQuotedCut) {
+  const std::string x(10000, 'x');
+  for (const std::string& text :
+       {"[grid]\n\"" + x + "\" = [1]\n", "[grid]\n\"system." + x + "\" = [1, 2]\n", "[" + x + "]\n",
+        "[grid]\n\"forcing.kind\" = [\"" + x + "\"]\n", "[base]\n" + x + " = 1\n"}) {
+    try {
+      parse_sweep(text);
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.find('\n'), std::string::npos);
+      EXPECT_EQ(msg.find(std::string(81, 'x')), std::string::npos) << msg.size();
+      EXPECT_NE(msg.find("xxx...xxx"), std::string::npos) << msg.substr(0, 300);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace grangas
