@@ -176,11 +176,23 @@ H5mdWriter::H5mdWriter(const std::filesystem::path& path, double box_length,
 }
 
 H5mdWriter H5mdWriter::resume(const std::filesystem::path& path, double box_length,
-                              std::size_t n_particles, std::size_t keep_frames) {
+                              std::size_t n_particles, std::size_t keep_frames,
+                              std::string creator_version, const std::string& config_toml) {
   std::unique_ptr<Impl> m = make_impl(path, box_length, n_particles);
   // Already published (the run died between close() and its final checkpoint): take it back.
   if (!std::filesystem::exists(m->part) && std::filesystem::exists(path))
     std::filesystem::rename(path, m->part);
+  if (keep_frames == 0) {
+    try {
+      if (std::filesystem::exists(m->part)) {
+        m->open(0);
+        return H5mdWriter(std::move(m));
+      }
+    } catch (const std::exception&) {
+      m->close_handles();  // damaged: no frame in it is needed, so lay it out anew
+    }
+    return H5mdWriter(path, box_length, n_particles, std::move(creator_version), config_toml);
+  }
   if (!std::filesystem::exists(m->part))
     throw std::runtime_error("H5MD: cannot continue the trajectory: " + m->part.string() +
                              " is missing");

@@ -43,8 +43,11 @@ class H5mdWriter {
   // there. A published `path` without a .part (the run died between close() and its last
   // checkpoint) is moved back to the .part and continued. Throws std::runtime_error if neither
   // exists, or the file is unreadable, holds fewer frames, or has another N or box.
+  // With keep_frames = 0 (a checkpoint before the first data set) nothing is lost by starting
+  // over: a missing or damaged .part is created anew, as the constructor does.
   static H5mdWriter resume(const std::filesystem::path& path, double box_length,
-                           std::size_t n_particles, std::size_t keep_frames);
+                           std::size_t n_particles, std::size_t keep_frames,
+                           std::string creator_version = "", const std::string& config_toml = "");
   ~H5mdWriter();
   H5mdWriter(H5mdWriter&&) noexcept;
   H5mdWriter& operator=(H5mdWriter&&) noexcept;

@@ -177,6 +177,26 @@ TEST_F(H5md, ResumeKeepsTheCheckpointedFramesAndDropsLaterOnes) {
   EXPECT_TRUE(same_bits(H5mdReader(path).read(0).vel, test::sorted_by_id(f[1]).vel));
 }
 
+// A checkpoint before the first data set keeps no frame: a damaged or missing .part is laid
+// out anew instead of failing the resume (and one holding frames still must be intact).
+TEST_F(H5md, ResumeWithNoFrameToKeepRecreatesADamagedPart) {
+  const fs::path path = dir_ / "trajectory.h5", part = dir_ / "trajectory.h5.part";
+  const Snapshot f = test::shuffled_frame(30, 5.0, 7);
+  for (const std::string damage : {"garbage", "empty", "missing"}) {
+    fs::remove(part);
+    if (damage != "missing") std::ofstream(part) << (damage == "garbage" ? "not HDF5\n" : "");
+    EXPECT_THROW(H5mdWriter::resume(path, 5.0, 30, 1), std::runtime_error) << damage;
+    H5mdWriter w = H5mdWriter::resume(path, 5.0, 30, 0, "9.9.9", "[system]\n");
+    EXPECT_EQ(w.frames(), 0u) << damage;
+    w.append(f);
+    w.close();
+    const H5mdReader r(path);
+    ASSERT_EQ(r.frames(), 1u) << damage;
+    EXPECT_TRUE(same_bits(r.read(0).pos, test::sorted_by_id(f).pos)) << damage;
+    fs::remove(path);
+  }
+}
+
 TEST_F(H5md, RejectsSnapshotsThatDoNotFit) {
   H5mdWriter w(dir_ / "t.h5", 5.0, 10, "x");
   EXPECT_THROW(w.append(test::shuffled_frame(11, 5.0, 0)), std::invalid_argument);
