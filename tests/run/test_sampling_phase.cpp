@@ -1,11 +1,13 @@
-// Data sets off the kick phase (docs/measurements.md): even N, odd N (N_k = N - 1) and few
-// kicks (N_k << N) give the same T and a2, and the snapshot T agrees with the time average.
+// Data sets off the kick phase (docs/measurements.md): even N and odd N (N_k = N - 1) give the
+// same T and a2, so do even and odd N with few kicks (N_k << N), and in every run the snapshot T
+// agrees with the time average.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "io/config.hpp"
 #include "run/run.hpp"
@@ -50,11 +52,13 @@ double mean(const nlohmann::json& e) {
 // by sqrt(2/(3N)) = 2.6 % (N = 1000) and by the sawtooth, 6 % / sqrt(12) = 1.7 %, so over
 // M = 32 sets se ~ 0.55 %: 4 se ~ 2.2 %, below the 3 % phase bias of sampling at a fixed
 // phase, which this test therefore detects (it failed with data sets at kick times).
-TEST(SamplingPhase, EvenOddAndFewKicksAgree) {
+TEST(SamplingPhase, EvenAndOddAgreeWithGlobalAndWithFewKicks) {
   const nlohmann::json even = run_once({"system.n_particles=2000"}, "even");
   const nlohmann::json odd = run_once({"system.n_particles=2001"}, "odd");
   const nlohmann::json few = run_once({"system.n_particles=2000", "forcing.kicked=200"}, "few");
-  for (const nlohmann::json* j : {&even, &odd, &few}) {
+  const nlohmann::json few_odd =
+      run_once({"system.n_particles=2001", "forcing.kicked=200"}, "few_odd");
+  for (const nlohmann::json* j : {&even, &odd, &few, &few_odd}) {
     const nlohmann::json& t = (*j)["temperature"];
     const nlohmann::json& snap = t["snapshot"];
     // The snapshot T measures the time average when the phase is uniform.
@@ -63,10 +67,15 @@ TEST(SamplingPhase, EvenOddAndFewKicksAgree) {
   auto agree = [](const nlohmann::json& a, const nlohmann::json& b, const char* what) {
     EXPECT_NEAR(mean(a), mean(b), 4 * std::hypot(se(a), se(b))) << what;
   };
-  for (const nlohmann::json* j : {&odd, &few}) {
-    agree(even["temperature"]["snapshot"], (*j)["temperature"]["snapshot"], "T snapshot");
-    agree(even["temperature"], (*j)["temperature"], "T time average");
-    agree(even["sonine"]["a2"], (*j)["sonine"]["a2"], "a2");
+  // Few kicks are compared with few kicks, not with global kicks: at finite dtbar random
+  // partial kicks raise a2 for real (0.070 vs 0.055 at dtbar = 0.2, fading as sqrt(dtbar);
+  // docs/measurements.md), which is physics, not a sampling phase.
+  const std::pair<const nlohmann::json*, const nlohmann::json*> pairs[] = {{&even, &odd},
+                                                                           {&few, &few_odd}};
+  for (const auto& [a, b] : pairs) {
+    agree((*a)["temperature"]["snapshot"], (*b)["temperature"]["snapshot"], "T snapshot");
+    agree((*a)["temperature"], (*b)["temperature"], "T time average");
+    agree((*a)["sonine"]["a2"], (*b)["sonine"]["a2"], "a2");
   }
 }
 
