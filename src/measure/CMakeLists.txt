@@ -1,6 +1,9 @@
 # grangas_measure: samplers of the data sets (speed distribution, Sonine coefficients, tail
 # exponent, velocity correlations) and their accumulation; see docs/measurements.md.
 find_library(GRANGAS_FFTW3_THREADS fftw3_threads REQUIRED)
+# Single precision (the FFT grid's default storage): part of Debian's libfftw3-dev as well.
+find_library(GRANGAS_FFTW3F fftw3f REQUIRED)
+find_library(GRANGAS_FFTW3F_THREADS fftw3f_threads REQUIRED)
 find_package(Threads REQUIRED)
 add_library(grangas_measure
   thermal.cpp
@@ -21,6 +24,7 @@ add_library(grangas_measure
 )
 target_link_libraries(grangas_measure
   PUBLIC grangas_core nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt ${GRANGAS_FFTW3_THREADS} PkgConfig::FFTW3 Threads::Threads
+  PRIVATE fmt::fmt ${GRANGAS_FFTW3_THREADS} PkgConfig::FFTW3 ${GRANGAS_FFTW3F_THREADS} ${GRANGAS_FFTW3F}
+          Threads::Threads
 )
 target_include_directories(grangas_measure PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>)

@@ -30,43 +30,80 @@ std::mutex& planner_mutex() {
   static std::mutex m;
   return m;
 }
+
+// FFTW's double and single precision interfaces under one name.
+template <class R>
+struct Fftw;
+template <>
+struct Fftw<double> {
+  using Plan = fftw_plan;
+  static double* alloc(std::size_t n) { return fftw_alloc_real(n); }
+  static void free(double* p) { fftw_free(p); }
+  static Plan plan(int g, double* r, int threads) {
+    fftw_init_threads();
+    fftw_plan_with_nthreads(threads);
+    return fftw_plan_dft_r2c_3d(g, g, g, r, reinterpret_cast<fftw_complex*>(r), FFTW_ESTIMATE);
+  }
+  static void execute(Plan p) { fftw_execute(p); }
+  static void destroy(Plan p) { fftw_destroy_plan(p); }
+};
+template <>
+struct Fftw<float> {
+  using Plan = fftwf_plan;
+  static float* alloc(std::size_t n) { return fftwf_alloc_real(n); }
+  static void free(float* p) { fftwf_free(p); }
+  static Plan plan(int g, float* r, int threads) {
+    fftwf_init_threads();
+    fftwf_plan_with_nthreads(threads);
+    return fftwf_plan_dft_r2c_3d(g, g, g, r, reinterpret_cast<fftwf_complex*>(r), FFTW_ESTIMATE);
+  }
+  static void execute(Plan p) { fftwf_execute(p); }
+  static void destroy(Plan p) { fftwf_destroy_plan(p); }
+};
+
+// G x G x 2(G/2+1), in-place r2c: the only grid. Held only inside spectra() (open() /
+// close()), so that it does not add to the memory of the rest of the run (the engine, the
+// checkpoints); planning with FFTW_ESTIMATE each time costs milliseconds.
+template <class R>
+struct Grid {
+  R* real = nullptr;
+  typename Fftw<R>::Plan plan = nullptr;
+  Grid(int g, int threads) {
+    const std::size_t ncomplex = std::size_t(g) * g * (g / 2 + 1);
+    real = Fftw<R>::alloc(2 * ncomplex);
+    if (!real) throw std::bad_alloc();
+    std::lock_guard<std::mutex> lock(planner_mutex());
+    plan = Fftw<R>::plan(g, real, threads);
+    if (!plan) {
+      Fftw<R>::free(real);
+      throw std::runtime_error("fft grid: FFTW plan failed");
+    }
+  }
+  ~Grid() {
+    {
+      std::lock_guard<std::mutex> lock(planner_mutex());
+      Fftw<R>::destroy(plan);
+    }
+    Fftw<R>::free(real);
+  }
+  Grid(const Grid&) = delete;
+  Grid& operator=(const Grid&) = delete;
+};
+
 }  // namespace
 
 struct FftGrid::Impl {
-  // G x G x 2(G/2+1), in-place r2c: the only grid. Held only inside spectra() (open() /
-  // close()), so that it does not add to the memory of the rest of the run (the engine, the
-  // checkpoints); planning with FFTW_ESTIMATE each time costs milliseconds.
-  double* real = nullptr;
-  fftw_plan plan = nullptr;
-  void open(int g, int threads) {
-    const std::size_t ncomplex = std::size_t(g) * g * (g / 2 + 1);
-    real = fftw_alloc_real(2 * ncomplex);
-    if (!real) throw std::bad_alloc();
-    std::lock_guard<std::mutex> lock(planner_mutex());
-    fftw_init_threads();
-    fftw_plan_with_nthreads(threads);
-    plan =
-        fftw_plan_dft_r2c_3d(g, g, g, real, reinterpret_cast<fftw_complex*>(real), FFTW_ESTIMATE);
-    if (!plan) throw std::runtime_error("fft grid: FFTW plan failed");
-  }
-  void close() {
-    if (plan) {
-      std::lock_guard<std::mutex> lock(planner_mutex());
-      fftw_destroy_plan(plan);
-    }
-    fftw_free(real);
-    plan = nullptr;
-    real = nullptr;
-  }
   // Per axis index: k component, shot-noise factor, and taper / window^2 (the product over the
   // three axes of these separable factors is the per-mode weight; no exp() per mode).
   std::vector<double> kax, shot, weight;
   std::vector<double> modes;  // k vectors per m^2
-  ~Impl() { close(); }
 };
 
-FftGrid::FftGrid(double box_length, double spacing, int threads)
-    : impl_(std::make_unique<Impl>()), l_(box_length), threads_(std::max(1, threads)) {
+FftGrid::FftGrid(double box_length, double spacing, int threads, Precision precision)
+    : impl_(std::make_unique<Impl>()),
+      l_(box_length),
+      threads_(std::max(1, threads)),
+      single_(precision == Precision::Single) {
   if (!(spacing > 0) || !(box_length > 0)) throw std::invalid_argument("fft grid: bad spacing");
   g_ = fft_friendly_size(int(std::ceil(box_length / spacing - 1e-9)));
   h_ = l_ / g_;
@@ -98,10 +135,11 @@ FftGrid::~FftGrid() = default;
 // Cloud-in-cell: each particle's charge (1; v_a for component a < 3; v_0 + v_1, v_0 + v_2,
 // v_1 + v_2 for components 4, 5, 6)
 // shared among the 8 surrounding grid points.
-void FftGrid::assign(const std::vector<Vec3>& pos, const std::vector<Vec3>* vel, int component) {
+template <class R>
+void FftGrid::assign(R* f, const std::vector<Vec3>& pos, const std::vector<Vec3>* vel,
+                     int component) const {
   const std::size_t nzp = 2 * (g_ / 2 + 1);
-  double* f = impl_->real;
-  std::memset(f, 0, sizeof(double) * std::size_t(g_) * g_ * nzp);
+  std::memset(f, 0, sizeof(R) * std::size_t(g_) * g_ * nzp);
   const double inv_h = 1.0 / h_;
   for (std::size_t i = 0; i < pos.size(); ++i) {
     const double q = !vel ? 1.0
@@ -122,15 +160,20 @@ void FftGrid::assign(const std::vector<Vec3>& pos, const std::vector<Vec3>* vel,
       for (int dy = 0; dy < 2; ++dy) {
         const std::size_t iy = (i0[1] + dy) % g_;
         const double wxy = wx * (dy ? w1[1] : 1.0 - w1[1]) * q;
-        double* row = f + (ix * g_ + iy) * nzp;
-        row[i0[2]] += wxy * (1.0 - w1[2]);
-        row[(i0[2] + 1) % g_] += wxy * w1[2];
+        R* row = f + (ix * g_ + iy) * nzp;
+        row[i0[2]] += R(wxy * (1.0 - w1[2]));
+        row[(i0[2] + 1) % g_] += R(wxy * w1[2]);
       }
     }
   }
 }
 
 PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec3>& vel) {
+  return single_ ? spectra_as<float>(pos, vel) : spectra_as<double>(pos, vel);
+}
+
+template <class R>
+PairSpectra FftGrid::spectra_as(const std::vector<Vec3>& pos, const std::vector<Vec3>& vel) {
   const int g = g_, nz = g / 2 + 1;
   const Impl& im = *impl_;
   double self_m[3][3] = {};  // sum_i v_ia v_ib (self term of the momentum pair spectra)
@@ -140,12 +183,13 @@ PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec
   const double n_part = double(pos.size());
   PairSpectra sp;
   for (auto* v : {&sp.nn, &sp.tr, &sp.kck}) v->assign(m2_max_ + 1, 0.0);
-  impl_->open(g_, threads_);
-  struct Closer {
-    Impl& im;
-    ~Closer() { im.close(); }
-  } closer{*impl_};
-  auto* out = reinterpret_cast<std::complex<double>*>(impl_->real);
+  Grid<R> grid(g_, threads_);
+  const auto* out = reinterpret_cast<const std::complex<R>*>(grid.real);
+  // |F_k|^2 in double from the stored (float or double) transform.
+  auto norm = [&](std::size_t idx) {
+    const double re = out[idx].real(), imag = out[idx].imag();
+    return re * re + imag * imag;
+  };
   // Loops over the half spectrum; kz = 0 modes appear with both signs of (kx, ky), so weight 1.
   auto for_modes = [&](auto&& body) {
     auto rows = [&](int t) {
@@ -183,12 +227,12 @@ PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec
     return im.kax[ix] * im.kax[ix] + im.kax[iy] * im.kax[iy] + im.kax[iz] * im.kax[iz];
   };
   // Density.
-  assign(pos, nullptr, 0);
-  fftw_execute(impl_->plan);
+  assign(grid.real, pos, nullptr, 0);
+  Fftw<R>::execute(grid.plan);
   for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
     double wt, shot;
     factor(ix, iy, iz, wt, shot);
-    acc[t][m2] += wz * wt * (std::norm(out[idx]) - n_part * shot);
+    acc[t][m2] += wz * wt * (norm(idx) - n_part * shot);
   });
   flush(sp.nn);
   // Momentum components. kck needs |k^.p_k|^2 = sum_ab k^_a k^_b Re(p_a p_b*), whose cross
@@ -200,12 +244,12 @@ PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec
     kh[0] = im.kax[ix] * inv, kh[1] = im.kax[iy] * inv, kh[2] = im.kax[iz] * inv;
   };
   for (int a = 0; a < 3; ++a) {  // |p_a|^2: the trace, and k^_a (k^_a - sum_{b != a} k^_b) in kck
-    assign(pos, &vel, a);
-    fftw_execute(impl_->plan);
+    assign(grid.real, pos, &vel, a);
+    Fftw<R>::execute(grid.plan);
     for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
       double wt, shot;
       factor(ix, iy, iz, wt, shot);
-      acc[t][m2] += wz * wt * (std::norm(out[idx]) - self_m[a][a] * shot);
+      acc[t][m2] += wz * wt * (norm(idx) - self_m[a][a] * shot);
     });
     flush(sp.tr);
     for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
@@ -214,20 +258,20 @@ PairSpectra FftGrid::spectra(const std::vector<Vec3>& pos, const std::vector<Vec
       factor(ix, iy, iz, wt, shot);
       khat(ix, iy, iz, kh);
       const double c = kh[a] * (kh[a] - kh[(a + 1) % 3] - kh[(a + 2) % 3]);
-      acc[t][m2] += wz * wt * c * std::norm(out[idx]);
+      acc[t][m2] += wz * wt * c * norm(idx);
     });
     flush(sp.kck);
   }
   for (int a = 0; a < 3; ++a) {  // |p_a + p_b|^2 with weight k^_a k^_b, pairs (0,1) (0,2) (1,2)
     const int first = a == 2 ? 1 : 0, b = a == 0 ? 1 : 2;
-    assign(pos, &vel, 4 + a);
-    fftw_execute(impl_->plan);
+    assign(grid.real, pos, &vel, 4 + a);
+    Fftw<R>::execute(grid.plan);
     for_modes([&](int t, std::size_t idx, int ix, int iy, int iz, int m2, double wz) {
       if (m2 == 0) return;
       double wt, shot, kh[3];
       factor(ix, iy, iz, wt, shot);
       khat(ix, iy, iz, kh);
-      acc[t][m2] += wz * wt * kh[first] * kh[b] * std::norm(out[idx]);
+      acc[t][m2] += wz * wt * kh[first] * kh[b] * norm(idx);
     });
     flush(sp.kck);
   }

@@ -3,7 +3,7 @@ grangas_add_test(test_measure_distribution
           test_blocking.cpp
   LIBS grangas_measure grangas_theory)
 grangas_add_test(test_measure_correlation
-  SOURCES test_correlation.cpp test_fft_vs_pairs.cpp
+  SOURCES test_correlation.cpp test_fft_vs_pairs.cpp test_fft_precision.cpp
   LIBS grangas_measure)
 grangas_add_test(test_measure_sampler
   SOURCES test_sampler.cpp test_results_h5.cpp
