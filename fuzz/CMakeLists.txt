@@ -12,9 +12,7 @@ endif()
 find_package(tomlplusplus REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-find_library(FFTW3_THREADS fftw3_threads REQUIRED)
+include(${CMAKE_CURRENT_SOURCE_DIR}/../cmake/GrangasFFTW.cmake)  # the build's FFTW targets
 find_package(Threads REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C HL)
 
@@ -31,7 +29,7 @@ add_library(fuzz_parsers STATIC
   ${SRC}/io/atomic_file.cpp ${SRC}/sweep/sweep_spec.cpp ${SRC}/run/checkpoint.cpp
   # system.initial: the config reader takes N and the box from an H5MD / extended-XYZ file
   ${SRC}/io/initial_state_file.cpp ${SRC}/io/h5md_reader.cpp ${SRC}/io/h5_file.cpp
-  ${SRC}/io/h5_ids.cpp)
+  ${SRC}/io/h5_ids.cpp ${SRC}/io/error_text.cpp)
 target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(fuzz_parsers PUBLIC ${SRC} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
@@ -43,8 +41,8 @@ file(GLOB CHECK_SRC ${SRC}/engine/*.cpp ${SRC}/forcing/*.cpp ${SRC}/measure/*.cp
 add_library(fuzz_checks STATIC ${CHECK_SRC} ${SRC}/run/plan.cpp ${SRC}/run/replica_seed.cpp
                                ${SRC}/run/checkpoint_checks.cpp)
 target_compile_options(fuzz_checks PRIVATE -fsanitize=fuzzer-no-link)
-target_link_libraries(fuzz_checks PUBLIC fuzz_parsers ${FFTW3_THREADS} PkgConfig::FFTW3
-                                         Threads::Threads)
+target_link_libraries(fuzz_checks PUBLIC fuzz_parsers grangas::fftw3_threads PkgConfig::FFTW3
+                                         grangas::fftw3f_threads PkgConfig::FFTW3F Threads::Threads)
 
 foreach(target fuzz_config fuzz_sweep fuzz_checkpoint)
   add_executable(${target} ${target}.cpp)
