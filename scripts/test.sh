@@ -9,7 +9,7 @@ bash scripts/build.sh
 # A short fuzz run of the file readers (config, sweep, checkpoint); clang comes from the setup,
 # so a skip here is a failure too.
 GRANGAS_FUZZ_REQUIRED=1 bash scripts/fuzz.sh 15
-bash scripts/asan.sh ci-more
+bash scripts/asan.sh ci
 cd build
 rc=0
 ctest -LE long --output-on-failure -j "$(nproc)" --timeout 600 \
