@@ -7,6 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 #include "core/random.hpp"
 #include "dsmc/noise.hpp"
@@ -14,8 +15,8 @@
 namespace grangas::dsmc {
 
 namespace {
-// Particle slot of the random stream that draws the cyclic group offset of a step.
-constexpr uint32_t kOffsetSlot = 0xFFFFFFFFu;
+// Particle slot of the random stream that draws the shuffle of a step.
+constexpr uint32_t kShuffleSlot = 0xFFFFFFFFu;
 }  // namespace
 
 Solver::Solver(const SolverParams& p, std::vector<Vec3> velocities)
@@ -53,8 +54,17 @@ void Solver::for_groups(Fn&& fn) const {
 
 void Solver::collide() {
   const uint64_t step = stats_.steps;
-  const uint32_t offset =
-      groups_ > 1 ? RandomStream(p_.seed, Stream::Dsmc, step, kOffsetSlot).below(n_) : 0;
+  // The groups are re-dealt every step by a random permutation (Fisher-Yates, serial, so the
+  // same for any thread count). A cyclic offset of fixed index ranges, as before, kept the
+  // particles on a ring where partners are index neighbours: momentum and energy then spread
+  // by diffusion along the ring, a slow 1-D "hydrodynamics" of index space. With more than ~3
+  // groups its shear-like modes outlived the cooling (scaled a2 0.008 instead of 0.047 at
+  // N = 4096 in 4 groups) and ran away in long scaled runs. Particle identity means nothing
+  // in the DSMC (no positions, no velocity correlations), so shuffling the velocities is free.
+  if (groups_ > 1) {
+    RandomStream rs(p_.seed, Stream::Dsmc, step, kShuffleSlot);
+    for (uint32_t i = n_ - 1; i > 0; --i) std::swap(v_[i], v_[rs.below(i + 1)]);
+  }
   CollisionStep cs;
   cs.kernel = p_.kernel;
   cs.restitution = p_.restitution;
@@ -64,9 +74,7 @@ void Solver::collide() {
   cs.mean_speed = 4.0 * std::sqrt(std::max(0.0, 2.0 * ke_ / (3.0 * n_)) / std::numbers::pi);
   std::vector<CollisionCounts> out(groups_);
   for_groups([&](uint32_t b) {
-    uint32_t start = group_begin(b) + offset;
-    if (start >= n_) start -= n_;
-    const Group g{v_.data(), n_, start, group_begin(b + 1) - group_begin(b)};
+    const Group g{v_.data(), n_, group_begin(b), group_begin(b + 1) - group_begin(b)};
     RandomStream rng(p_.seed, Stream::Dsmc, step, b);
     out[b] = collide_group(cs, g, rng);
   });

@@ -8,8 +8,8 @@
 // k collision steps and k + 1 noise passes, and leaves the state at a symmetric point.
 //
 // Collisions: the particles are split into groups of about `group_size` (dsmc/collide.hpp);
-// pairs are drawn within a group. The group boundaries move by a random cyclic offset every step,
-// so partners are not confined to fixed groups. Groups run in parallel on `threads` threads;
+// pairs are drawn within a group. The groups are re-dealt every step by a random permutation of
+// the particles (serial Fisher-Yates), so any two particles are equally likely partners. Groups run in parallel on `threads` threads;
 // every random number is keyed by (seed, stream, step, group or particle), and sums are combined
 // in group order, so the result is bit for bit the same for any number of threads.
 #pragma once
