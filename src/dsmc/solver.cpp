@@ -156,9 +156,14 @@ void Solver::rescale(double factor) {
   // step by ~(1 + zeta dt), which would amplify any rounding in the running ke_ (updated by
   // the collisions' dissipation only, there is no noise step to resum it) by exp(zeta t) —
   // a long scaled run drifted to a negative ke_.
+  // Rescaled about the centre of mass, which is set to rest: multiplying the rounding-level
+  // total momentum by ~(1 + zeta dt / 2) every step grew it as exp(zeta t / 2) (to |P| = 21 at
+  // N = 200,000 after 220 tau), and with it g_max = 2 max|v| and the candidate count — the
+  // 420-tau DSMC of CoolingLong did not finish in 30 min.
+  const Vec3 mean = (1.0 / n_) * momentum();
   double s = 0;
   for (Vec3& v : v_) {
-    v *= factor;
+    v = factor * (v - mean);
     s += norm2(v);
   }
   ke_ = 0.5 * s;

@@ -56,7 +56,7 @@ class Solver {
   const SolverParams& params() const { return p_; }
   uint32_t groups() const { return groups_; }
   void set_strength(double f) { p_.strength = f; }
-  // Multiplies every velocity by `factor` (the scaled variables of free cooling: the kinetic
+  // Multiplies every velocity relative to the centre of mass by `factor` (P set to 0) (the scaled variables of free cooling: the kinetic
   // equation without noise is invariant under v -> a v, t -> t / a, so rescaling to a fixed T
   // keeps f(c) exact while the time step stays a fixed fraction of the collision time).
   void rescale(double factor);

@@ -25,7 +25,7 @@ namespace grangas::dsmc {
 namespace {
 
 struct Measured {
-  double a2, a2_se, t, t_se;
+  double a2, a2_se, t, t_se, momentum;
 };
 
 Measured run(bool cooling, int group_size, int threads) {
@@ -46,7 +46,8 @@ Measured run(bool cooling, int group_size, int threads) {
   const nlohmann::json s = simulate_dsmc(parse_config("", keys)).summary;
   return {s["sonine"]["a2"]["mean"].get<double>(),
           s["dsmc"]["sonine_standard_error"]["a2"].get<double>(),
-          s["temperature"]["mean"].get<double>(), s["temperature"]["se"].get<double>()};
+          s["temperature"]["mean"].get<double>(), s["temperature"]["se"].get<double>(),
+          s["momentum_max_abs"].get<double>()};
 }
 
 void expect_same(const Measured& a, const Measured& b, const std::string& what) {
@@ -63,6 +64,14 @@ TEST(DsmcGroups, EvenAndUnevenSplitsGiveTheSameA2AndTemperature) {
     std::printf("%sa2 %.4f +- %.4f | %.4f +- %.4f | %.4f +- %.4f; T %.5f | %.5f | %.5f\n",
                 kind.c_str(), one.a2, one.a2_se, four.a2, four.a2_se, five.a2, five.a2_se, one.t,
                 four.t, five.t);
+    // Scaled cooling keeps P = 0: rescaling about the origin amplified the rounding-level total
+    // momentum (~1e-13 here) by exp(zeta t / 2) ~ 1e14 over these 210 tau (|P| = 0.075 and 0.10
+    // measured with it; g_max and the candidate count grow with it). Rounding stays ~1e-12; 1e-8
+    // separates the two.
+    if (cooling) {
+      EXPECT_LT(one.momentum, 1e-8);
+      EXPECT_LT(five.momentum, 1e-8);
+    }
     expect_same(one, four, kind + "1 group vs 4 equal groups");
     expect_same(one, five, kind + "1 group vs 5 uneven groups");
     expect_same(four, five, kind + "4 equal vs 5 uneven groups");
