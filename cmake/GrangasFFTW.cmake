@@ -4,22 +4,16 @@
 # list). Included by the build (src/measure) and by the installed
 # grangasConfig.cmake alike, so the exported link interface names these targets and the
 # consumer's machine resolves them, instead of absolute paths of the build machine.
-if(NOT TARGET PkgConfig::FFTW3)
-  find_package(PkgConfig REQUIRED)
-  pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
-endif()
-if(NOT TARGET grangas::fftw3_threads)
-  find_library(GRANGAS_FFTW3_THREADS fftw3_threads REQUIRED HINTS ${FFTW3_LIBRARY_DIRS})
-  add_library(grangas::fftw3_threads UNKNOWN IMPORTED GLOBAL)
-  set_target_properties(grangas::fftw3_threads PROPERTIES
-    IMPORTED_LOCATION "${GRANGAS_FFTW3_THREADS}" INTERFACE_LINK_LIBRARIES PkgConfig::FFTW3)
-endif()
-if(NOT TARGET PkgConfig::FFTW3F)
-  pkg_check_modules(FFTW3F REQUIRED IMPORTED_TARGET fftw3f)
-endif()
-if(NOT TARGET grangas::fftw3f_threads)
-  find_library(GRANGAS_FFTW3F_THREADS fftw3f_threads REQUIRED HINTS ${FFTW3F_LIBRARY_DIRS})
-  add_library(grangas::fftw3f_threads UNKNOWN IMPORTED GLOBAL)
-  set_target_properties(grangas::fftw3f_threads PROPERTIES
-    IMPORTED_LOCATION "${GRANGAS_FFTW3F_THREADS}" INTERFACE_LINK_LIBRARIES PkgConfig::FFTW3F)
-endif()
+find_package(PkgConfig REQUIRED)
+foreach(prec "" "f")  # "" = double, "f" = single
+  string(TOUPPER "FFTW3${prec}" pc)
+  if(NOT TARGET PkgConfig::${pc})
+    pkg_check_modules(${pc} REQUIRED IMPORTED_TARGET fftw3${prec})
+  endif()
+  if(NOT TARGET grangas::fftw3${prec}_threads)
+    find_library(GRANGAS_${pc}_THREADS fftw3${prec}_threads REQUIRED HINTS ${${pc}_LIBRARY_DIRS})
+    add_library(grangas::fftw3${prec}_threads UNKNOWN IMPORTED GLOBAL)
+    set_target_properties(grangas::fftw3${prec}_threads PROPERTIES
+      IMPORTED_LOCATION "${GRANGAS_${pc}_THREADS}" INTERFACE_LINK_LIBRARIES PkgConfig::${pc})
+  endif()
+endforeach()

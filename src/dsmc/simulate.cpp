@@ -9,15 +9,12 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/wall_clock.hpp"
 #include "engine/initial_state.hpp"
 
 namespace grangas::dsmc {
 
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 // The MD's measurement settings without the velocity correlations (there are no positions).
 MeasureConfig velocity_only(const MeasureConfig& m) {

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "core/wall_clock.hpp"
 #include "engine/engine.hpp"
 #include "io/atomic_file.hpp"
 #include "io/final_state.hpp"
@@ -26,20 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Positions and velocities by id from a snapshot in engine order.
-void by_id(const Snapshot& s, std::vector<Vec3>& pos, std::vector<Vec3>& vel) {
-  pos.assign(s.pos.size(), Vec3{});
-  vel.assign(s.vel.size(), Vec3{});
-  for (size_t k = 0; k < s.id.size(); ++k) {
-    pos[s.id[k]] = s.pos[k];
-    vel[s.id[k]] = s.vel[k];
-  }
-}
 
 }  // namespace
 
@@ -115,7 +102,7 @@ ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedChec
       if (resume) el.restore_stats(st.stats);
       while (!el.advance_to(plan.equilibration_time, interrupt))
         if (woken(el)) return st;
-      by_id(el.snapshot(), st.pos, st.vel);
+      el.state_by_id(st.pos, st.vel);
       prog.t_start = temperature_of(st.vel);
       job.log(fmt::format("elastic equilibration: {} collisions per particle",
                           2.0 * double(el.stats().collisions) / plan.n));

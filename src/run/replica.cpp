@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/random.hpp"
+#include "core/wall_clock.hpp"
 #include "io/final_state.hpp"
 #include "io/trajectory_output.hpp"
 #include "measure/sampler.hpp"
@@ -22,10 +23,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 ReplicaState fresh_state(const ReplicaJob& job) {
   ReplicaState st;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "dsmc/simulate.hpp"
 #include "io/config.hpp"
 #include "run/run.hpp"
 
@@ -151,6 +152,31 @@ inline double check_haff_and_homogeneous(const std::vector<nlohmann::json>& runs
   EXPECT_EQ(last_log_line(first_dir).rfind("stayed homogeneous: followed Haff's law", 0), 0u)
       << last_log_line(first_dir);
   return decades;
+}
+
+// The scaled a2 of the MD runs, pooled over the seeds (mean and its standard error), and the
+// DSMC of the scaling state at their e = 0.5, nu = 0.02 with `dsmc_data_sets` data sets.
+struct ScaledA2 {
+  double md = 0, md_se = 0, dsmc = 0, dsmc_se = 0;
+};
+inline ScaledA2 scaled_a2_md_and_dsmc(const std::vector<nlohmann::json>& runs, int dsmc_data_sets) {
+  ScaledA2 r;
+  double var = 0;
+  const double seeds = double(runs.size());
+  for (const auto& j : runs) {
+    r.md += j["analysis"]["a2_scaling"].get<double>() / seeds;
+    var += std::pow(j["analysis"]["a2_scaling_error"].get<double>(), 2) / (seeds * seeds);
+  }
+  r.md_se = std::sqrt(var);
+  const Config dc =
+      parse_config("", {"system.n_particles=100000", "system.volume_fraction=0.02",
+                        "system.restitution=0.5", "forcing.kind=none", "run.protocol=cooling",
+                        "run.equilibration=20", "run.data_sets=" + std::to_string(dsmc_data_sets),
+                        "run.data_set_interval=5", "measure.correlations=false"});
+  const dsmc::DsmcResult d = dsmc::simulate_dsmc(dc, {});
+  r.dsmc = d.summary["sonine"]["a2"]["mean"].get<double>();
+  r.dsmc_se = d.summary["dsmc"]["sonine_standard_error"]["a2"].get<double>();
+  return r;
 }
 
 }  // namespace grangas::testing_cooling

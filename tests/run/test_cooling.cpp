@@ -31,6 +31,8 @@ namespace fs = std::filesystem;
 using testing_cooling::fresh_dir;
 using testing_cooling::last_log_line;
 using testing_cooling::run_cooling_json;
+using testing_cooling::scaled_a2_md_and_dsmc;
+using testing_cooling::ScaledA2;
 
 TEST(Cooling, ScheduleIsGeometricInCollisions) {
   const std::vector<double> c = cooling_schedule(100.0, 5);
@@ -108,22 +110,11 @@ TEST(Cooling, DiluteHcsFollowsHaffAndReachesTheDsmcA2) {
   EXPECT_GT(decades, 2.0);  // 25 collisions per particle at gamma = 0.25: ~2.7 decades
   // The scaled a2 after 5 collisions per particle, pooled over the seeds, against the DSMC of
   // the scaling state (same e; DSMC is independent of nu but for the time unit).
-  double a2 = 0, var = 0;
-  for (const auto& j : runs) {
-    a2 += j["analysis"]["a2_scaling"].get<double>() / seeds;
-    var += std::pow(j["analysis"]["a2_scaling_error"].get<double>(), 2) / (seeds * seeds);
-  }
-  const Config dc = parse_config(
-      "", {"system.n_particles=100000", "system.volume_fraction=0.02", "system.restitution=0.5",
-           "forcing.kind=none", "run.protocol=cooling", "run.equilibration=20", "run.data_sets=20",
-           "run.data_set_interval=5", "measure.correlations=false"});
-  const dsmc::DsmcResult d = dsmc::simulate_dsmc(dc, {});
-  const double a2_dsmc = d.summary["sonine"]["a2"]["mean"].get<double>();
-  const double se_dsmc = d.summary["dsmc"]["sonine_standard_error"]["a2"].get<double>();
+  const ScaledA2 a2 = scaled_a2_md_and_dsmc(runs, 20);
   // Both against each other within 4 combined standard errors; the DSMC alone near the
   // first-Sonine theory (0.0525; the two-term value differs by < 10 %).
-  EXPECT_NEAR(a2, a2_dsmc, 4.0 * std::sqrt(var + se_dsmc * se_dsmc));
-  EXPECT_NEAR(a2_dsmc, theory::a2_hcs(3, e), 0.1 * theory::a2_hcs(3, e) + 4 * se_dsmc);
+  EXPECT_NEAR(a2.md, a2.dsmc, 4.0 * std::hypot(a2.md_se, a2.dsmc_se));
+  EXPECT_NEAR(a2.dsmc, theory::a2_hcs(3, e), 0.1 * theory::a2_hcs(3, e) + 4 * a2.dsmc_se);
   (void)nu;
 }
 

@@ -19,6 +19,8 @@ using testing_cooling::check_against_linear_stability;
 using testing_cooling::check_haff_and_homogeneous;
 using testing_cooling::fresh_dir;
 using testing_cooling::run_cooling_json;
+using testing_cooling::scaled_a2_md_and_dsmc;
+using testing_cooling::ScaledA2;
 using testing_cooling::unstable_runs;
 
 // e = 0.5, nu = 0.02, N = 5,000: L = 50.5 = 0.63 L_c (L_c = 80); 55 collisions per particle at
@@ -39,21 +41,10 @@ TEST(CoolingLong, DiluteHcsFollowsHaffOverSixDecadesAndReachesTheDsmcA2) {
   }
   EXPECT_GT(check_haff_and_homogeneous(runs, e, n, dirs.front()), 5.5);
   // The scaled a2 (c >= 5), pooled over the seeds, against a DSMC of 4x the usual length.
-  double a2 = 0, var = 0;
-  for (const auto& j : runs) {
-    a2 += j["analysis"]["a2_scaling"].get<double>() / seeds;
-    var += std::pow(j["analysis"]["a2_scaling_error"].get<double>(), 2) / (seeds * seeds);
-  }
-  const Config dc = parse_config(
-      "", {"system.n_particles=100000", "system.volume_fraction=0.02", "system.restitution=0.5",
-           "forcing.kind=none", "run.protocol=cooling", "run.equilibration=20", "run.data_sets=80",
-           "run.data_set_interval=5", "measure.correlations=false"});
-  const dsmc::DsmcResult d = dsmc::simulate_dsmc(dc, {});
-  const double a2_dsmc = d.summary["sonine"]["a2"]["mean"].get<double>();
-  const double se_dsmc = d.summary["dsmc"]["sonine_standard_error"]["a2"].get<double>();
-  std::cout << "scaled a2: MD " << a2 << " +- " << std::sqrt(var) << ", DSMC " << a2_dsmc << " +- "
-            << se_dsmc << ", first Sonine " << theory::a2_hcs(3, e) << "\n";
-  EXPECT_NEAR(a2, a2_dsmc, 4.0 * std::sqrt(var + se_dsmc * se_dsmc));
+  const ScaledA2 a2 = scaled_a2_md_and_dsmc(runs, 80);
+  std::cout << "scaled a2: MD " << a2.md << " +- " << a2.md_se << ", DSMC " << a2.dsmc << " +- "
+            << a2.dsmc_se << ", first Sonine " << theory::a2_hcs(3, e) << "\n";
+  EXPECT_NEAR(a2.md, a2.dsmc, 4.0 * std::hypot(a2.md_se, a2.dsmc_se));
 }
 
 // e = 0.5, nu = 0.1, N = 16,000: L = 43.7 = 3.0 L_c (L_c = 14.5); 4 seeds.
