@@ -6,7 +6,9 @@ option(GRANGAS_SANITIZE "Build with -fsanitize=address,undefined (the asan prese
 if(GRANGAS_SANITIZE)
   set(GRANGAS_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
                              -fno-omit-frame-pointer)
-  add_compile_options(${GRANGAS_SANITIZE_FLAGS} -g1)  # -g1: line numbers in the reports
+  # -O1 -g1: line numbers in the reports, and half the compile time of -O2 (the sanitized build
+  # checks memory and UB, not speed; -ffp-contract=off keeps the numbers those of -O2).
+  add_compile_options(${GRANGAS_SANITIZE_FLAGS} -O1 -g1)
   add_link_options(${GRANGAS_SANITIZE_FLAGS})
   # The Python interpreter is not sanitized: it must preload the ASan runtime before it imports
   # the sanitized grangas._grangas; CPython's own allocations are not ours, so no leak check.

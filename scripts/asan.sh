@@ -2,8 +2,9 @@
 # Builds grangas with AddressSanitizer + UndefinedBehaviorSanitizer (the CMake preset `asan`,
 # into ./build-asan) and runs tests under it; any ASan/UBSan report fails its test.
 #   bash scripts/asan.sh          # the whole ctest suite except `long` (DEVELOPERS.md)
-#   bash scripts/asan.sh ci       # CI's part (scripts/test.sh): the engine tests
-#   bash scripts/asan.sh ci-more  # the engine, io and run tests (~12 CPU-min, DEVELOPERS.md)
+#   bash scripts/asan.sh ci       # the engine tests only (~2.5 CPU-min)
+#   bash scripts/asan.sh ci-more  # CI's part (scripts/test.sh): the engine, io and run tests
+#                                 # (~11 CPU-min cold, DEVELOPERS.md)
 # The ctest JUnit result is build-asan/ctest-junit.xml (scripts/check-skips.py reads it).
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: install, build, fuzz the file readers briefly, run the engine tests
-# under ASan + UBSan (scripts/asan.sh ci), then every test except those labelled `long`.
+# under ASan + UBSan (scripts/asan.sh ci-more: the engine, io and run tests), then every test except
+# those labelled `long`.
 # A skipped test fails the run unless .ci/allowed-skips names it with a reason outside the
 # project's control (scripts/check-skips.py, whose count line is the last thing printed).
 set -euo pipefail
@@ -9,7 +10,7 @@ bash scripts/build.sh
 # A short fuzz run of the file readers (config, sweep, checkpoint); clang comes from the setup,
 # so a skip here is a failure too.
 GRANGAS_FUZZ_REQUIRED=1 bash scripts/fuzz.sh 15
-bash scripts/asan.sh ci
+bash scripts/asan.sh ci-more
 cd build
 rc=0
 ctest -LE long --output-on-failure -j "$(nproc)" --timeout 600 \

@@ -24,9 +24,9 @@
 namespace grangas {
 
 struct WhiteNoiseParams {
-  double strength = 0;    // F (Eq. 3)
-  double interval = 0;    // dt between kick events (simulation time units)
-  uint32_t kicked = 0;    // N_k, even, 2 <= N_k <= N
+  double strength = 0;  // F (Eq. 3)
+  double interval = 0;  // dt between kick events (simulation time units)
+  uint32_t kicked = 0;  // N_k, even, 2 <= N_k <= N
   uint64_t seed = 1;
 };
 
@@ -39,7 +39,10 @@ class WhiteNoise {
   double interval() const { return p_.interval; }
   uint32_t kicked() const { return p_.kicked; }
   double strength() const { return p_.strength; }
-  void set_strength(double f) { p_.strength = f; sigma_ = sigma_for(f); }
+  void set_strength(double f) {
+    p_.strength = f;
+    sigma_ = sigma_for(f);
+  }
   // Mean kick interval per particle, dtbar = dt N / N_k.
   double mean_interval() const { return p_.interval * n_ / p_.kicked; }
   // True when a kick touches so many particles that re-predicting all of them in one batch

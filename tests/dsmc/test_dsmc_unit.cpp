@@ -18,6 +18,7 @@
 #include "engine/initial_state.hpp"
 #include "theory/enskog.hpp"
 #include "theory/sonine_theory.hpp"
+#include "util/test_util.hpp"  // fresh_dir: a directory of this process
 
 namespace grangas::dsmc {
 namespace {
@@ -56,7 +57,9 @@ TEST(DsmcUnit, CollisionStepConservesMomentumAndCountsItsLoss) {
     // Expected collisions (N/2) n chi pi <|g|> dt with <|g|> = 4 sqrt(T/pi), T = 1.
     const double expected = 0.5 * 5000 * 0.3 * 4.0 / std::sqrt(std::numbers::pi) * 0.5;
     EXPECT_NEAR(double(c.collisions), expected, 5.0 * std::sqrt(expected));
-    if (k == Kernel::Maxwell) EXPECT_EQ(c.collisions, c.candidates);
+    if (k == Kernel::Maxwell) {
+      EXPECT_EQ(c.collisions, c.candidates);
+    }
   }
 }
 
@@ -111,8 +114,7 @@ TEST(DsmcUnit, CollisionFrequencyAndEnergyBalanceMatchEnskog) {
 }
 
 TEST(DsmcUnit, RunWritesTheMdOutputs) {
-  const std::string dir = ::testing::TempDir() + "grangas_dsmc_run";
-  std::filesystem::remove_all(dir);
+  const std::string dir = testing_util::fresh_dir("dsmc_run").string();
   Config c =
       parse_config("", {"system.n_particles=2000", "system.restitution=0.5", "run.equilibration=5",
                         "run.data_sets=3", "run.data_set_interval=5", "dsmc.time_step=0.2"});

@@ -1,5 +1,6 @@
 // Tests that every bad key or value is an InputError with one line naming the key and the range.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <ostream>
 #include <string>
@@ -124,7 +125,8 @@ TEST(ConfigFile, MissingFileNamesThePath) {
 }
 
 TEST(ConfigFile, SyntaxErrorNamesFileAndLine) {
-  const std::string path = ::testing::TempDir() + "grangas_bad_syntax.toml";
+  const std::string path =
+      ::testing::TempDir() + "grangas_bad_syntax_" + std::to_string(::getpid()) + ".toml";
   std::FILE* f = std::fopen(path.c_str(), "w");
   ASSERT_NE(f, nullptr);
   std::fputs("[run]\nseed = 1\n\nseed = 2\n", f);  // duplicate key on line 4

@@ -1,6 +1,7 @@
 // Tests of parse_config: defaults, N/nu/L resolution, overrides and the to_toml round trip.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -195,7 +196,8 @@ TEST(ConfigParse, RandomStatePointsRoundTripBitForBit) {
 }
 
 TEST(ConfigParse, LoadConfigFileReadsAFile) {
-  const std::string path = ::testing::TempDir() + "grangas_config_test.toml";
+  const std::string path =
+      ::testing::TempDir() + "grangas_config_test_" + std::to_string(::getpid()) + ".toml";
   {
     std::FILE* f = std::fopen(path.c_str(), "w");
     ASSERT_NE(f, nullptr);
@@ -212,7 +214,7 @@ TEST(ConfigParse, LoadConfigFileReadsAFile) {
 TEST(ConfigSchema, EveryFieldIsKnownToTheParser) {
   EXPECT_EQ(sizeof(SystemConfig), 32u + sizeof(std::string));  // + initial
   EXPECT_EQ(sizeof(ForcingConfig), 80u);
-  EXPECT_EQ(sizeof(RunConfig), 64u + sizeof(std::string));  // + protocol, cooling_*
+  EXPECT_EQ(sizeof(RunConfig), 64u + sizeof(std::string));     // + protocol, cooling_*
   EXPECT_EQ(sizeof(EngineConfig), 24u + sizeof(std::string));  // + collapse_model
   EXPECT_EQ(sizeof(MeasureConfig), 120u);
   EXPECT_EQ(sizeof(OutputConfig), 24u + sizeof(std::string));

@@ -13,6 +13,7 @@
 #include "io/config.hpp"
 #include "io/initial_state_file.hpp"
 #include "run/run.hpp"
+#include "util/test_util.hpp"  // fresh_dir: a directory of this process
 
 namespace grangas {
 namespace {
@@ -24,9 +25,7 @@ const std::vector<std::string> kBase = {"system.n_particles=300",     "system.re
                                         "measure.correlations=false", "run.replicas=2"};
 
 fs::path dir_of(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("grangas_test_extend_" + name);
-  fs::remove_all(d);
-  return d;
+  return testing_util::fresh_dir("test_extend_" + name);
 }
 
 RunOptions quiet(const fs::path& d) {

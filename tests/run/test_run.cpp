@@ -10,6 +10,7 @@
 
 #include "io/config.hpp"
 #include "run/run.hpp"
+#include "util/test_util.hpp"  // fresh_dir: a directory of this process
 
 namespace grangas {
 namespace {
@@ -18,8 +19,7 @@ namespace fs = std::filesystem;
 
 nlohmann::json run_once(const std::vector<std::string>& sets, const std::string& name,
                         int engine_threads = 0) {
-  const fs::path dir = fs::temp_directory_path() / ("grangas_test_run_" + name);
-  fs::remove_all(dir);
+  const fs::path dir = testing_util::fresh_dir("test_run_" + name);
   Config c = parse_config("", sets);
   RunOptions o;
   o.out_dir = dir.string();
@@ -50,7 +50,8 @@ TEST(Run, HeatedSteadyStateHitsTargetAndBalances) {
   EXPECT_NEAR(t, 1.0, 4 * ts / std::sqrt(m) + 0.012);
   // Injected and dissipated power differ only by dK/dt; over the M intervals the sum
   // telescopes to (K_end - K_start) / (N M dt), of std sqrt(2) std(K) / (N M dt).
-  const double inj = j["energy_balance"]["injected_rate"], dis = j["energy_balance"]["dissipated_rate"];
+  const double inj = j["energy_balance"]["injected_rate"],
+               dis = j["energy_balance"]["dissipated_rate"];
   const double dt = j["time"]["data_set_interval"];
   const double k_std = 1.5 * t * std::sqrt(2.0 / 3.0 * 1000) / 1000;  // per particle
   EXPECT_NEAR(inj, dis, 4 * std::sqrt(2.0) * k_std / (dt * m));
