@@ -2,12 +2,13 @@
 paper's text and figures against grangas, generated from committed tables so that it cannot
 drift from the data.
 
-    python3 -m grangas_plots reproduction collect RUN_DIRS... --out TABLE.csv
+    python3 -m grangas_plots reproduction collect RUN_DIRS_OR_TABLES... --out TABLE.csv
     python3 -m grangas_plots reproduction table --paper-set TABLE.csv [--density CSV ...]
             [--figure density_scan.png] --out table.md
 
 ``collect`` flattens run directories (a ``grangas reproduce`` output such as the quick set or
-the full set, a sweep) into a table; a ``grangas sweep`` sweep.csv is such a table already.
+the full set, a sweep) into a table, joined with the rows of any tables named among them; a
+``grangas sweep`` sweep.csv is such a table already.
 ``table`` reads the paper-set table (the e sweep at 5 nu_0 and the density sweeps at e = 0.1
 and 0.5) and the density-scan tables (MD at many nu, and DSMC rows), and writes the Markdown.
 """
@@ -50,7 +51,7 @@ def markdown(paper_rows, density_rows, sources):
 def main(argv=None):
     p = argparse.ArgumentParser(prog="grangas_plots reproduction")
     sub = p.add_subparsers(dest="what", required=True)
-    c = sub.add_parser("collect", help="run directories -> table (CSV)")
+    c = sub.add_parser("collect", help="run directories (and tables) -> table (CSV)")
     c.add_argument("dirs", nargs="+")
     c.add_argument("--out", required=True)
     t = sub.add_parser("table", help="tables -> the reproduction table (Markdown)")

@@ -43,9 +43,18 @@ def _run_dirs(root, depth=3):
 
 
 def collect(dirs):
-    """Rows (dicts) of the finished runs (status ok) at or below dirs, sorted by name."""
-    rows = []
+    """Rows (dicts) of the finished runs (status ok) at or below dirs, sorted by name. An entry
+    of dirs that is a CSV table (an earlier collect's) contributes its ok rows, so that runs
+    made on different days (and machines) join one table; a run directory replaces a table's
+    row of the same point and method."""
+    rows = {}
     for d in dirs:
+        if Path(d).is_file() and str(d).endswith(".csv"):
+            for r in read_table(d):
+                row = {k: v for k, v in r.items() if v not in ("", None)}
+                row.setdefault("method", "md")
+                rows[(row["method"], row["point"])] = row
+            continue
         for run in _run_dirs(d):
             s = json.loads((run / "summary.json").read_text())
             if s.get("status", "ok") != "ok":
@@ -55,9 +64,8 @@ def collect(dirs):
             row = {k: v for k, v in flat.items() if _kept(k)}
             row["point"] = run.name.removesuffix(".out")
             row.setdefault("method", "md")
-            rows.append(row)
-    rows.sort(key=lambda r: (r["method"], r["point"]))
-    return rows
+            rows[(row["method"], row["point"])] = row
+    return [rows[k] for k in sorted(rows)]
 
 
 def write_table(rows, path):

@@ -85,3 +85,31 @@ def test_committed_table_is_what_the_committed_tables_give(tmp_path):
     committed = (ROOT / "docs" / "reproduction" / "table.md").read_text()
     assert out.read_text() == committed, "docs/reproduction/table.md differs from its tables: " \
         "regenerate it with docs/reproduction/README.md's command"
+
+
+def _fake_run(root, name, a2, e=0.5):
+    d = root / name
+    d.mkdir(parents=True)
+    (d / "summary.json").write_text(json.dumps({
+        "status": "ok", "restitution": e, "volume_fraction": 0.2141, "n_particles": 1000,
+        "samples": 20, "sonine": {"a2": {"mean": a2, "se": 0.001}}, "ignored": {"x": 1}}))
+    return d
+
+
+def test_collect_joins_run_directories_and_earlier_tables(tmp_path):
+    # Runs of two days: the first day's table plus the second day's run directories; a run
+    # directory replaces the table's row of the same point, and unkept keys are dropped.
+    _fake_run(tmp_path / "day1", "e0.5_1nu0", 0.029)
+    _fake_run(tmp_path / "day1", "e0.1_1nu0", 0.069, e=0.1)
+    first = tmp_path / "day1.csv"
+    assert reproduction.main(["collect", str(tmp_path / "day1"), "--out", str(first)]) == 0
+    _fake_run(tmp_path / "day2", "e0.5_5nu0", 0.040)
+    _fake_run(tmp_path / "day2", "e0.1_1nu0", 0.070, e=0.1)  # a rerun of a day-1 point
+    both = tmp_path / "both.csv"
+    assert reproduction.main(["collect", str(first), str(tmp_path / "day2"),
+                              "--out", str(both)]) == 0
+    rows = {r["point"]: r for r in read_table(both)}
+    assert sorted(rows) == ["e0.1_1nu0", "e0.5_1nu0", "e0.5_5nu0"]
+    assert rows["e0.5_1nu0"].num("sonine.a2.mean") == 0.029  # kept from the table
+    assert rows["e0.1_1nu0"].num("sonine.a2.mean") == 0.070  # replaced by the rerun
+    assert rows["e0.5_5nu0"].num("restitution") == 0.5 and "ignored.x" not in rows["e0.5_5nu0"]
