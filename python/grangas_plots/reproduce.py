@@ -10,12 +10,17 @@ with its output in OUT/<name>.failed/reproduce.out. An interrupted `run` (Ctrl-C
 checkpoint and exit 130, docs/restart.md) stays in OUT/<name>.partial and the next call
 continues it with `grangas run --resume` when its configuration is unchanged. Optional points
 whose command the executable lacks (`grangas dsmc` before it exists) are skipped with a note.
+With --jobs K > 1 each `run` gets cores / K engine threads (`--threads`), as `grangas sweep -j K`
+gives its points, unless its configuration sets engine.threads: K runs of all cores each would
+oversubscribe the machine. The results do not depend on it (docs/performance.md).
 """
 import json
+import os
 import shutil
 import subprocess
 import sys
 import time
+import tomllib
 from pathlib import Path
 
 from grangas_plots.figures import run_figures
@@ -61,10 +66,25 @@ def _resumable(exe, point, partial):
         return False
 
 
-class Job:
-    """One running point: `exe COMMAND CONFIG --out OUT/<name>.partial --quiet`."""
+def _engine_threads(exe, point, jobs):
+    """Engine threads of one `run` among `jobs` at once: cores / jobs, or 0 (the run's own
+    choice) for one job at a time, another command, or a configuration that sets them."""
+    if jobs <= 1 or point["command"] != "run":
+        return 0
+    try:
+        config = tomllib.loads(_resolved_config(exe, point))
+    except (ValueError, tomllib.TOMLDecodeError):
+        return 0
+    if config.get("engine", {}).get("threads", 0):
+        return 0
+    return max(1, len(os.sched_getaffinity(0)) // jobs)
 
-    def __init__(self, exe, point, out):
+
+class Job:
+    """One running point: `exe COMMAND CONFIG --out OUT/<name>.partial --quiet`, with
+    `--threads T` when T > 0 (see _engine_threads); the .out log starts with the command."""
+
+    def __init__(self, exe, point, out, threads=0):
         self.point, self.out = point, out
         self.partial = out / f"{point['name']}.partial"
         self.resumed = _resumable(exe, point, self.partial)
@@ -74,8 +94,13 @@ class Job:
             shutil.rmtree(self.partial, ignore_errors=True)
             cmd = [exe, point["command"], str(point["config_path"]), "--out", str(self.partial),
                    "--quiet"]
+        self.threads = threads
+        if threads:
+            cmd += ["--threads", str(threads)]
         self.log_path = out / f"{point['name']}.out"
         self.log = open(self.log_path, "a" if self.resumed else "w")
+        self.log.write("$ " + " ".join(map(str, cmd)) + "\n")
+        self.log.flush()
         self.start = time.monotonic()
         self.proc = subprocess.Popen(cmd, stdout=self.log, stderr=subprocess.STDOUT,
                                      stdin=subprocess.DEVNULL)
@@ -161,9 +186,11 @@ def _run_all(exe, todo, out, jobs, log):
             while pending and len(running) < jobs:
                 point = pending.pop(0)
                 started += 1
-                job = Job(exe, point, out)
+                job = Job(exe, point, out, _engine_threads(exe, point, jobs))
                 how = "resuming from its checkpoint" if job.resumed else \
                     f"{point['command']} {point['config_path'].name}"
+                if job.threads:
+                    how += f", {job.threads} engine thread{'s' if job.threads > 1 else ''}"
                 log(f"[{started}/{total}] {point['name']}: {how}")
                 running.append(job)
             time.sleep(0.2)

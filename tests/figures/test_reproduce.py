@@ -4,6 +4,7 @@ the report, and on a second call skips the finished points (resume); a point lef
 holds a run of another configuration is reported and not overwritten; an optional point whose
 command the executable lacks is skipped."""
 import json
+import os
 import shutil
 
 from figtest import args, check, run
@@ -34,6 +35,10 @@ def main():
 
     stdout, _ = run([exe, "reproduce", "--manifest", manifest, "--out", out, "--jobs", 2])
     check("0 done earlier, 2 to run" in stdout, "first call did not run both points")
+    # Two runs at once share the cores: each gets cores / 2 engine threads, not all of them.
+    per_run = max(1, len(os.sched_getaffinity(0)) // 2)
+    check(f"p0: run p0.toml, {per_run} engine thread" in stdout,
+          "with --jobs 2 a run was not given cores / 2 engine threads")
     check("other: skipped" in stdout, "optional point with an unknown command not skipped")
     for name in ("p0", "p1"):
         summary = json.loads((out / name / "summary.json").read_text())
