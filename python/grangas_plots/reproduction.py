@@ -5,12 +5,14 @@ drift from the data.
     python3 -m grangas_plots reproduction collect RUN_DIRS_OR_TABLES... --out TABLE.csv
     python3 -m grangas_plots reproduction table --paper-set TABLE.csv [--density CSV ...]
             [--figure density_scan.png] --out table.md
+    python3 -m grangas_plots reproduction transient RUN_DIRS... [--blocks 5] [--skip K] --out F.md
 
 ``collect`` flattens run directories (a ``grangas reproduce`` output such as the quick set or
 the full set, a sweep) into a table, joined with the rows of any tables named among them; a
 ``grangas sweep`` sweep.csv is such a table already.
 ``table`` reads the paper-set table (the e sweep at 5 nu_0 and the density sweeps at e = 0.1
 and 0.5) and the density-scan tables (MD at many nu, and DSMC rows), and writes the Markdown.
+``transient`` tells whether runs were steady over their data sets (reproduction_transient.py).
 """
 import argparse
 import sys
@@ -59,7 +61,17 @@ def main(argv=None):
     t.add_argument("--density", nargs="*", default=[], help="density-scan tables (MD, DSMC)")
     t.add_argument("--figure", help="also draw the density scan into this PNG")
     t.add_argument("--out", required=True)
+    d = sub.add_parser("transient", help="run directories -> block means of T, a2, alpha")
+    d.add_argument("dirs", nargs="+")
+    d.add_argument("--blocks", type=int, default=5, help="blocks of data sets (default 5)")
+    d.add_argument("--skip", type=int, help="also the numbers without the first SKIP data sets")
+    d.add_argument("--out", required=True)
     a = p.parse_args(argv)
+    if a.what == "transient":
+        from grangas_plots.reproduction_transient import table as transient_table
+        Path(a.out).write_text(transient_table(a.dirs, a.blocks, a.skip))
+        print(f"{len(a.dirs)} runs -> {a.out}")
+        return 0
     if a.what == "collect":
         rows = collect(a.dirs)
         if not rows:

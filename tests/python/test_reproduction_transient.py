@@ -1,0 +1,47 @@
+"""The transient table (python/grangas_plots/reproduction_transient.py): its power-law fit is the
+engine's (src/measure/fits.cpp) — exact on an exact power law, and over all data sets of a real
+run it gives the summary's alpha; its T and a2 over all data sets are the summary's means."""
+import json
+import math
+
+import numpy as np
+import pytest
+
+import grangas
+from grangas_plots import reproduction_transient as tr
+
+
+def test_power_law_is_exact_on_an_exact_power_law():
+    r = np.linspace(1.0, 30.0, 120)
+    y = 3.0 * r ** -1.4
+    alpha, err, chi = tr.power_law(r, y, 0.01 * y, 2.0, 20.0)
+    assert alpha == pytest.approx(0.4, abs=1e-9) and chi < 1e-12
+    # The error follows the given standard errors (chi2/dof < 1 does not shrink it).
+    assert tr.power_law(r, y, 0.02 * y, 2.0, 20.0)[1] == pytest.approx(2 * err, rel=1e-9)
+    # Outside the window the curve may do anything: it is not fitted.
+    y2 = np.where(r < 2.0, -5.0, y)
+    assert tr.power_law(r, y2, 0.01 * y, 2.0, 20.0)[0] == pytest.approx(0.4, abs=1e-9)
+
+
+def test_all_data_sets_give_the_summary(tmp_path):
+    cfg = {"system": {"n_particles": 1500, "restitution": 0.5, "volume_fraction": 0.2},
+           "run": {"data_sets": 6, "equilibration": 5, "data_set_interval": 5, "seed": 3},
+           "measure": {"threads": 1, "correlations": True}}
+    grangas.run(cfg, out=tmp_path / "r", progress=False)
+    s = json.loads((tmp_path / "r" / "summary.json").read_text())
+    d = tr.per_set(tmp_path / "r")
+    all_sets = tr.stats(d, 0, len(d["T"]))
+    assert len(d["T"]) == 6
+    assert all_sets["a2"][0] == pytest.approx(s["sonine"]["a2"]["mean"], rel=1e-12)
+    assert all_sets["T"][0] == pytest.approx(s["temperature"]["mean"], rel=1e-12)
+    c = s["correlation"]
+    assert math.isfinite(c["alpha"])
+    assert all_sets["alpha"][0] == pytest.approx(c["alpha"], rel=1e-7)
+    assert all_sets["alpha"][1] == pytest.approx(c["alpha_err"], rel=1e-6)
+    text = tr.table([tmp_path / "r"], blocks=3, skip=2)
+    assert text.count("\n| r |") == 5 and "(all)" in text and "3–6 (steady)" in text
+    from grangas_plots import reproduction
+    out = tmp_path / "transient.md"
+    assert reproduction.main(["transient", str(tmp_path / "r"), "--blocks", "3", "--skip", "2",
+                              "--out", str(out)]) == 0
+    assert out.read_text() == text
