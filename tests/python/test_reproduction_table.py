@@ -67,24 +67,28 @@ def test_density_extrapolation_is_exact_on_a_quadratic():
 
 
 def test_committed_table_is_what_the_committed_tables_give(tmp_path):
+    # table.md from the spec's tables, and every further table of its "also" list (the
+    # full-scale set's table_full.md) from its own.
     spec_file = ROOT / "docs" / "reproduction" / "table_sources.json"
     if not spec_file.is_file():
         pytest.skip("no committed reproduction table yet")
     spec = json.loads(spec_file.read_text())
-    out = tmp_path / "table.md"
+    entries = [dict(spec, out="docs/reproduction/table.md"), *spec.get("also", [])]
     cwd = os.getcwd()
     os.chdir(ROOT)  # the table names its sources relative to the repository
     try:
-        args = ["table", "--paper-set", spec["paper_set"], "--density", *spec["density"],
-                "--out", str(out)]
-        if spec.get("figure"):
-            args += ["--figure", str(tmp_path / Path(spec["figure"]).name)]
-        assert reproduction.main(args) == 0
+        for k, entry in enumerate(entries):
+            out = tmp_path / f"table{k}.md"
+            args = ["table", "--paper-set", entry["paper_set"], "--density", *entry["density"],
+                    "--out", str(out)]
+            if entry.get("figure"):
+                args += ["--figure", str(tmp_path / Path(entry["figure"]).name)]
+            assert reproduction.main(args) == 0
+            committed = (ROOT / entry["out"]).read_text()
+            assert out.read_text() == committed, f"{entry['out']} differs from its tables: " \
+                "regenerate it with docs/reproduction/README.md's command"
     finally:
         os.chdir(cwd)
-    committed = (ROOT / "docs" / "reproduction" / "table.md").read_text()
-    assert out.read_text() == committed, "docs/reproduction/table.md differs from its tables: " \
-        "regenerate it with docs/reproduction/README.md's command"
 
 
 def _fake_run(root, name, a2, e=0.5):
