@@ -145,7 +145,8 @@ def tail_exponent(rows):
 
 def alpha_range(rows):
     s, src = "long-range ⟨v∥v∥⟩ ∝ r^−(1+α), 0.2 < α < 0.3", "Sec. IV B 1, Figs. 10, 11"
-    runs = [r for r in at(rows) if math.isfinite(r.num("correlation.alpha"))]
+    # An elastic gas has no long-range correlations at equilibrium: its fitted alpha means nothing.
+    runs = [r for r in at(rows) if math.isfinite(r.num("correlation.alpha")) and r.e < 1.0]
     if not runs:
         return missing(s, src, "0.2–0.3", "correlations measured")
     vals = [(r.num("correlation.alpha"), r.num("correlation.alpha_err")) for r in runs]
