@@ -14,6 +14,7 @@ With --jobs K > 1 each `run` gets cores / K engine threads (`--threads`), as `gr
 gives its points, unless its configuration sets engine.threads: K runs of all cores each would
 oversubscribe the machine. The results do not depend on it (docs/performance.md).
 """
+import functools
 import json
 import os
 import shutil
@@ -49,8 +50,14 @@ _INTERRUPTED = (130, 143)
 
 def _resolved_config(exe, point):
     """The config.toml that `COMMAND CONFIG` would write (its --dry-run output)."""
-    res = subprocess.run([exe, point["command"], str(point["config_path"]), "--dry-run"],
-                         capture_output=True, text=True)
+    return _dry_run(exe, point["command"], str(point["config_path"]))
+
+
+@functools.lru_cache(maxsize=None)
+def _dry_run(exe, command, config):
+    # Once per configuration and call of reproduce: the plan, the resume check and the engine
+    # threads each ask, and the files do not change while it runs.
+    res = subprocess.run([exe, command, config, "--dry-run"], capture_output=True, text=True)
     if res.returncode != 0:
         raise ValueError(res.stderr.strip() or f"exit code {res.returncode}")
     return res.stdout
