@@ -14,15 +14,19 @@ std::vector<Vec3> lattice_positions(uint32_t n, double box_length) {
   if (a / std::sqrt(2.0) < 1.0)
     throw std::invalid_argument("lattice_positions: spheres do not fit on an fcc lattice");
   static constexpr double kBasis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
+  // N of the S = 4 m^3 sites, evenly strided over the sites in (z, y, x, basis) order, so the
+  // vacancies are spread over the whole box. Filling the sites in order instead leaves a slab
+  // short of particles (at N = 477,500 a 25 % deficit over a fifth of the box), whose
+  // long-wavelength sound and heat modes outlive any practical equilibration in a 105 sigma box.
+  const uint64_t sites = 4ull * m * m * m;
   std::vector<Vec3> pos;
   pos.reserve(n);
-  // Fill sublattice by sublattice, so a partly filled lattice stays spread over the box.
-  for (int b = 0; b < 4 && pos.size() < n; ++b)
-    for (uint32_t z = 0; z < m && pos.size() < n; ++z)
-      for (uint32_t y = 0; y < m && pos.size() < n; ++y)
-        for (uint32_t x = 0; x < m && pos.size() < n; ++x)
-          pos.push_back({a * (x + kBasis[b][0] + 0.25), a * (y + kBasis[b][1] + 0.25),
-                         a * (z + kBasis[b][2] + 0.25)});
+  for (uint64_t k = 0; k < n; ++k) {
+    const uint64_t s = k * sites / n;
+    const uint64_t b = s % 4, x = (s / 4) % m, y = (s / 4 / m) % m, z = s / 4 / m / m;
+    pos.push_back({a * (x + kBasis[b][0] + 0.25), a * (y + kBasis[b][1] + 0.25),
+                   a * (z + kBasis[b][2] + 0.25)});
+  }
   return pos;
 }
 

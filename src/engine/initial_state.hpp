@@ -8,8 +8,9 @@
 
 namespace grangas {
 
-// First N sites of an fcc lattice filling the cube [0, L)^3 (fcc packs up to 0.74, so any
-// fluid volume fraction fits). Throws std::invalid_argument if the spheres would overlap.
+// N sites of the smallest fcc lattice of at least N sites filling the cube [0, L)^3, evenly
+// spread (the density is uniform on every scale above the lattice spacing; fcc packs up to
+// 0.74, so any fluid volume fraction fits). Throws std::invalid_argument if the spheres would overlap.
 std::vector<Vec3> lattice_positions(uint32_t n, double box_length);
 
 // Gaussian velocities keyed by (seed, particle id), shifted to zero mean and scaled so
