@@ -29,3 +29,17 @@ def velocity_correlation(positions, velocities, box_length, config=None):
     [measure] settings of `config` (a Config, a dict or None for the defaults)."""
     cfg = config if isinstance(config, Config) else Config(config)
     return _m.velocity_correlation(positions, velocities, float(box_length), cfg.to_toml())
+
+
+def fit_power_law(r, y, sigma, r_lo=2.0, r_hi=20.0):
+    """alpha of y = B r^-(1+alpha) on [r_lo, r_hi], weighted by 1/sigma^2 (sigma empty or
+    non-finite: unweighted): the fit of src/measure/fits.cpp behind summary.json's
+    correlation.alpha (Fig. 10). A dict of ok, alpha, alpha_err, amplitude, chi2_dof, points."""
+    return _m.fit_power_law(r, y, sigma, float(r_lo), float(r_hi))
+
+
+def blocking(x):
+    """The blocking analysis (Flyvbjerg & Petersen 1989) of src/measure/blocking.cpp, as
+    summary.json reports every number: mean, std over data sets, the standard error se with its
+    uncertainty se_err, tau_int, and the flags correlated and converged."""
+    return _m.blocking(x)

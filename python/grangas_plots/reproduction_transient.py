@@ -15,47 +15,16 @@ from pathlib import Path
 
 import numpy as np
 
+from grangas import measure
+
 
 def power_law(r, y, se, lo, hi):
-    """(alpha, error, chi2/dof) of y = b r^-(1+alpha) on [lo, hi], weighted by 1/se^2: the
-    Gauss-Newton fit of src/measure/fits.cpp (start from the log-log line of the positive
-    points, error scaled by max(1, chi2/dof))."""
-    m = (r >= lo) & (r <= hi) & np.isfinite(y) & np.isfinite(se) & (se > 0)
-    x, y, w = np.log(r[m]), y[m], 1.0 / se[m] ** 2
-    if len(y) < 3:
-        return math.nan, math.nan, math.nan
-    pos = y > 0
-    slope, lnb = np.polyfit(x[pos], np.log(y[pos]), 1) if pos.sum() >= 2 else (-1.0, 0.0)
-    p = -slope
-
-    def rss(b, q):
-        return float(np.sum(w * (y - np.exp(b - q * x)) ** 2))
-
-    cur = rss(lnb, p)
-    for _ in range(100):
-        mod = np.exp(lnb - p * x)
-        j0, j1, res = mod, -mod * x, y - mod
-        a00, a01, a11 = np.sum(w * j0 * j0), np.sum(w * j0 * j1), np.sum(w * j1 * j1)
-        g0, g1 = np.sum(w * j0 * res), np.sum(w * j1 * res)
-        det = a00 * a11 - a01 * a01
-        if not det > 0:
-            return math.nan, math.nan, math.nan
-        d0, d1 = (a11 * g0 - a01 * g1) / det, (a00 * g1 - a01 * g0) / det
-        lam, accepted = 1.0, False
-        for _ in range(40):
-            trial = rss(lnb + lam * d0, p + lam * d1)
-            if trial <= cur:
-                lnb, p, cur, accepted = lnb + lam * d0, p + lam * d1, trial, True
-                break
-            lam *= 0.5
-        if not accepted or abs(lam * d1) < 1e-12:
-            break
-    mod = np.exp(lnb - p * x)
-    a00, a01, a11 = np.sum(w * mod * mod), np.sum(w * mod * mod * x), np.sum(w * mod * mod * x * x)
-    dof = len(y) - 2
-    chi = cur / dof if dof > 0 else 0.0
-    var_p = a00 / (a00 * a11 - a01 * a01) * max(1.0, chi)
-    return p - 1.0, math.sqrt(var_p), chi
+    """(alpha, error, chi2/dof) of y = b r^-(1+alpha) on [lo, hi], weighted by 1/se^2: the fit
+    of the summary (src/measure/fits.cpp, through grangas.measure)."""
+    f = measure.fit_power_law(np.asarray(r, float), np.asarray(y, float), np.asarray(se, float),
+                              lo, hi)
+    return (f["alpha"], f["alpha_err"], f["chi2_dof"]) if f["ok"] else (math.nan, math.nan,
+                                                                        math.nan)
 
 
 def per_set(run_dir):
@@ -77,7 +46,9 @@ def per_set(run_dir):
 
 
 def _mean_se(x):
-    return float(np.mean(x)), float(np.std(x, ddof=1) / math.sqrt(len(x))) if len(x) > 1 else math.nan
+    """Mean and its blocking standard error over data sets, as the summary reports them."""
+    b = measure.blocking(np.asarray(x, float))
+    return b["mean"], b["se"]
 
 
 def _alpha(d, a, b):
@@ -89,7 +60,8 @@ def _alpha(d, a, b):
 
 
 def stats(d, a, b):
-    """Mean +- std/sqrt(M) of T and a2, and the alpha fit, over data sets [a, b)."""
+    """Mean +- blocking standard error of T and a2, and the alpha fit (weighted by the
+    std / sqrt(M) of each shell over the data sets, as the summary's fit), over sets [a, b)."""
     return {"sets": (a, b), "T": _mean_se(d["T"][a:b]), "a2": _mean_se(d["a2"][a:b]),
             "alpha": _alpha(d, a, b)}
 

@@ -4,6 +4,8 @@
 #include <pybind11/stl.h>
 
 #include "io/config.hpp"
+#include "measure/blocking.hpp"
+#include "measure/fits.hpp"
 #include "measure/sonine.hpp"
 #include "measure/speed_distribution.hpp"
 #include "measure/thermal.hpp"
@@ -66,6 +68,37 @@ py::dict correlation(const Array& positions, const Array& velocities, double box
                     {"pre_fraction", from_vector(c.pre_fraction)}});
 }
 
+std::vector<double> vector_of(const Array& a, const char* name) {
+  if (a.ndim() != 1) throw py::value_error(std::string(name) + " must be one-dimensional");
+  return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+py::dict power_law(const Array& r, const Array& y, const Array& sigma, double r_lo, double r_hi) {
+  const ms::PowerLawFit f = ms::fit_power_law(vector_of(r, "r"), vector_of(y, "y"),
+                                              vector_of(sigma, "sigma"), r_lo, r_hi);
+  return make_dict({{"ok", py::cast(f.ok)},
+                    {"alpha", py::cast(f.alpha)},
+                    {"alpha_err", py::cast(f.alpha_err)},
+                    {"amplitude", py::cast(f.amplitude)},
+                    {"chi2_dof", py::cast(f.chi2_dof)},
+                    {"points", py::cast(f.points)}});
+}
+
+py::dict blocking(const Array& x) {
+  const ms::Blocking b = ms::blocking(vector_of(x, "x"));
+  return make_dict({{"n", py::cast(b.n)},
+                    {"mean", py::cast(b.mean)},
+                    {"std", py::cast(b.std)},
+                    {"se", py::cast(b.se)},
+                    {"se_err", py::cast(b.se_err)},
+                    {"se_naive", py::cast(b.se_naive)},
+                    {"tau_int", py::cast(b.tau_int)},
+                    {"level", py::cast(b.level)},
+                    {"correlated", py::cast(b.correlated)},
+                    {"converged", py::cast(b.converged)},
+                    {"se_levels", from_vector(b.se_levels)}});
+}
+
 }  // namespace
 
 void bind_measure(py::module_& m) {
@@ -91,6 +124,13 @@ void bind_measure(py::module_& m) {
   s.def("velocity_correlation", &correlation, py::arg("positions"), py::arg("velocities"),
         py::arg("box_length"), py::arg("toml_text") = std::string(),
         "<v1|| v2||>(r) / T of Eq. 25 and g(r), with the [measure] settings of a config");
+  s.def("fit_power_law", &power_law, py::arg("r"), py::arg("y"), py::arg("sigma"),
+        py::arg("r_lo") = 2.0, py::arg("r_hi") = 20.0,
+        "y = B r^-(1+alpha) on [r_lo, r_hi] weighted by 1/sigma^2: the fit behind summary.json's "
+        "correlation.alpha (Fig. 10)");
+  s.def("blocking", &blocking, py::arg("x"),
+        "mean, std and the Flyvbjerg-Petersen standard error of a mean over correlated data sets, "
+        "as summary.json reports it");
 }
 
 }  // namespace grangas::python

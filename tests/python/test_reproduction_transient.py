@@ -1,6 +1,7 @@
 """The transient table (python/grangas_plots/reproduction_transient.py): its power-law fit is the
-engine's (src/measure/fits.cpp) — exact on an exact power law, and over all data sets of a real
-run it gives the summary's alpha; its T and a2 over all data sets are the summary's means."""
+summary's (src/measure/fits.cpp through grangas.measure) — exact on an exact power law, and over
+all data sets of a real run it gives the summary's alpha; its T and a2 over all data sets are the
+summary's means with the summary's blocking standard errors."""
 import json
 import math
 
@@ -34,6 +35,9 @@ def test_all_data_sets_give_the_summary(tmp_path):
     assert len(d["T"]) == 6
     assert all_sets["a2"][0] == pytest.approx(s["sonine"]["a2"]["mean"], rel=1e-12)
     assert all_sets["T"][0] == pytest.approx(s["temperature"]["mean"], rel=1e-12)
+    # The errors are the summary's blocking standard errors, not std / sqrt(M).
+    assert all_sets["a2"][1] == pytest.approx(s["sonine"]["a2"]["se"], rel=1e-9)
+    assert all_sets["T"][1] == pytest.approx(s["temperature"]["se"], rel=1e-9)
     c = s["correlation"]
     assert math.isfinite(c["alpha"])
     assert all_sets["alpha"][0] == pytest.approx(c["alpha"], rel=1e-7)

@@ -70,3 +70,31 @@ def test_samplers_reproduce_results_h5(tmp_path):
         assert np.array_equal(c["r"], par.axis)
         assert np.allclose(c["parallel"], par.per_set[k], rtol=1e-12, atol=1e-14,
                            equal_nan=True)
+
+
+def test_blocking_on_ar1_gives_the_known_standard_error():
+    # AR(1) x_t = phi x_{t-1} + noise: tau_int = (1 + phi) / (2 (1 - phi)), and the standard
+    # error of the mean is std sqrt(2 tau_int / n) (Flyvbjerg & Petersen 1989).
+    rng = np.random.default_rng(12)
+    phi, n = 0.8, 1 << 15
+    x = np.empty(n)
+    x[0] = rng.normal() / np.sqrt(1 - phi * phi)
+    for t in range(1, n):
+        x[t] = phi * x[t - 1] + rng.normal()
+    b = grangas.measure.blocking(x)
+    tau = (1 + phi) / (2 * (1 - phi))
+    exact = np.sqrt(1 / (1 - phi * phi)) * np.sqrt(2 * tau / n)
+    assert b["n"] == n and b["mean"] == pytest.approx(np.mean(x), rel=1e-12)
+    assert b["std"] == pytest.approx(np.std(x, ddof=1), rel=1e-12)
+    assert b["correlated"] and b["converged"]
+    assert abs(b["se"] - exact) < 4 * b["se_err"]
+    assert abs(b["tau_int"] - tau) < 4 * 2 * tau * b["se_err"] / b["se"]
+
+
+def test_fit_power_law_finds_the_exponent():
+    r = np.linspace(1.0, 30.0, 150)
+    y = 0.7 * r ** -1.3
+    f = grangas.measure.fit_power_law(r, y, 0.01 * y, 2.0, 20.0)
+    assert f["ok"] and f["alpha"] == pytest.approx(0.3, abs=1e-9)
+    assert f["amplitude"] == pytest.approx(0.7, rel=1e-9)
+    assert f["points"] == int(np.sum((r >= 2.0) & (r <= 20.0)))
