@@ -85,6 +85,22 @@ class Writer {
   uint64_t flushed_ = 0;
 };
 
+// Counts the bytes a Writer would write, without writing them: a length prefix computed from
+// the very code that writes the payload (Engine::state_bytes), so the two cannot disagree.
+class Counter {
+ public:
+  void u32(uint32_t) { n_ += 4; }
+  void u64(uint64_t) { n_ += 8; }
+  void i32(int32_t) { n_ += 4; }
+  void f64(double) { n_ += 8; }
+  void boolean(bool) { n_ += 4; }
+  void f64s(const std::vector<double>& v) { n_ += 8 + 8 * uint64_t(v.size()); }
+  uint64_t written() const { return n_; }
+
+ private:
+  uint64_t n_ = 0;
+};
+
 class Reader {
  public:
   explicit Reader(std::string_view in) : in_(in) {}

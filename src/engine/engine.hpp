@@ -146,6 +146,8 @@ class Engine {
 
  private:
   void setup();  // everything that follows from p_ and n_ alone
+  template <class W>
+  void write_state(W& w) const;  // the state's layout, into a codec::Writer or Counter
   // events (engine.cpp)
   bool run_events(const Interrupt& interrupt);
   void canonicalize();

@@ -23,7 +23,8 @@ constexpr uint32_t kMagic = 0x474E4553;  // "SENG"
 // Version 2 adds the TC counter, the approach-speed histogram and the TC model's memory.
 constexpr uint32_t kVersion = 2;
 
-void put_stats(codec::Writer& w, const EngineStats& s) {
+template <class W>
+void put_stats(W& w, const EngineStats& s) {
   for (uint64_t v : {s.collisions, s.guarded_collisions, s.cell_crossings, s.stale_events, s.kicks,
                      s.kick_events, s.rebuilds, s.tc_elastic})
     w.u64(v);
@@ -51,14 +52,12 @@ EngineStats get_stats(codec::Reader& r, uint32_t version) {
 
 }  // namespace
 
-// Fixed part: 4 u32 header, 8 f64 times, 3 u64 counters, the reorder counter, the segment
-// flag, the counters (EngineStats: 8 + kSpeedBins u64, 4 f64), the TC memory's length prefix.
-constexpr uint64_t kFixedBytes = 4 * 4 + 8 * 8 + 3 * 8 + 4 + 4 + (8 + kSpeedBins + 4) * 8 + 8;
-constexpr uint64_t kParticleBytes = 7 * 8 + 3 * 4 + 2 * 8 + 5 * 4;  // particle + event: 104
-
+// The layout is written once, in write_state(); state_bytes() runs it through a codec::Counter
+// (O(N) additions, no bytes), so the checkpoint's length prefix is the size by construction.
 uint64_t Engine::state_bytes() const {
-  const uint64_t cells = uint64_t(grid_.per_side()) * grid_.per_side() * grid_.per_side();
-  return kFixedBytes + 8 * last_collision_.size() + kParticleBytes * n_ + 4 * cells;
+  codec::Counter c;
+  write_state(c);
+  return c.written();
 }
 
 std::string Engine::save_state() const {
@@ -69,7 +68,11 @@ std::string Engine::save_state() const {
 }
 
 void Engine::save_state(codec::Writer& w) const {
-  const uint64_t start = w.written();
+  write_state(w);
+}
+
+template <class W>
+void Engine::write_state(W& w) const {
   const uint32_t cells = grid_.per_side() * grid_.per_side() * grid_.per_side();
   w.u32(kMagic);
   w.u32(kVersion);
@@ -101,9 +104,6 @@ void Engine::save_state(codec::Writer& w) const {
     w.i32(e.cross_dir);
   }
   for (uint32_t c = 0; c < cells; ++c) w.u32(grid_.head(c));
-  // A checkpoint announced state_bytes() before these bytes: a mismatch would corrupt it.
-  if (w.written() - start != state_bytes())
-    throw std::logic_error("engine state: state_bytes() does not match what save_state wrote");
 }
 
 Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.restitution) {

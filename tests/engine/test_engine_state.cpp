@@ -103,7 +103,8 @@ TEST(EngineState, InterruptedUnforcedWithReorderingBitForBit) {
 // refused as "cell lists inconsistent": the cooling driver checkpoints its t = 0 sample) and
 // the restored engine runs the fresh one's trajectory.
 TEST(EngineState, FreshEngineStateRestoresBitForBit) {
-  for (const StateCase& c : {StateCase{}, StateCase{.forced = false, .reorder_interval = 0.3, .e = 0.95}}) {
+  for (const StateCase& c :
+       {StateCase{}, StateCase{.forced = false, .reorder_interval = 0.3, .e = 0.95}}) {
     const EngineParams p = params(c);
     const auto pos = lattice_positions(c.n, p.box_length);
     const auto vel = maxwellian_velocities(c.n, 1.0, 3);
@@ -138,7 +139,9 @@ TEST(EngineState, ReleasedScratchChangesNothing) {
       ASSERT_TRUE(b.advance_to(t));
       const size_t before = b.bytes();
       b.release_scratch();
-      if (kicked == c.n) EXPECT_LT(b.bytes() + 4 * c.n, before) << "kicked " << kicked;
+      if (kicked == c.n) {
+        EXPECT_LT(b.bytes() + 4 * c.n, before) << "kicked " << kicked;
+      }
     }
     ASSERT_GT(log_a.size(), 1000u);
     ASSERT_EQ(log_a.size(), log_b.size());
@@ -160,6 +163,22 @@ TEST(EngineState, InterruptedCallMustBeContinued) {
   EXPECT_THROW(e.advance_to(2.0), std::invalid_argument);
   EXPECT_TRUE(e.advance_to(1.0));
   EXPECT_EQ(e.time(), 1.0);
+}
+
+// The checkpoint's length prefix is state_bytes(): it must be the size save_state() writes, with
+// and without the TC model's memory, mid-interval and synchronised.
+TEST(EngineState, StateBytesIsTheSizeWritten) {
+  for (const double tc : {0.0, 0.01}) {
+    const StateCase c;
+    EngineParams p = params(c);
+    p.tc_time = tc;
+    Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
+    EXPECT_EQ(e.state_bytes(), e.save_state().size());
+    e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; });
+    EXPECT_EQ(e.state_bytes(), e.save_state().size()) << "tc_time " << tc;
+    EXPECT_TRUE(e.advance_to(0.5));
+    EXPECT_EQ(e.state_bytes(), e.save_state().size()) << "tc_time " << tc;
+  }
 }
 
 // Damaged bytes (a byte changed at random places, truncation) are either refused with
