@@ -99,9 +99,8 @@ TEST(CoolingResume, StoppedAtArbitraryMomentsThenResumedEqualsUninterrupted) {
 // inconsistent": the crash the arbitrary-moments test above hit about once in 15 runs).
 TEST(CoolingResume, StoppedAtTheFirstSampleResumes) {
   std::vector<std::string> sets = kSets;
-  sets[0] = "system.n_particles=1000";
-  sets[5] = "run.equilibration=0";
-  sets.back() = "run.cooling_samples=12";
+  for (const char* s : {"system.n_particles=1000", "run.equilibration=0", "run.cooling_samples=12"})
+    sets = testing_util::with_set(sets, s);
   const nlohmann::json want = run_cooling_json(sets, fresh_dir("first_sample_ref"));
   const fs::path out = fresh_dir("first_sample_stopped");
   RunOptions o;
@@ -117,8 +116,8 @@ TEST(CoolingResume, StoppedAtTheFirstSampleResumes) {
 
 TEST(CoolingResume, ReplicasAreTheirSeedsRunsAndPoolIntoTheEnsemble) {
   std::vector<std::string> sets = kSets;
-  sets[0] = "system.n_particles=1000";
-  sets.back() = "run.cooling_samples=12";
+  for (const char* s : {"system.n_particles=1000", "run.cooling_samples=12"})
+    sets = testing_util::with_set(sets, s);
   sets.push_back("run.seed=7");
   std::vector<std::string> two = sets;
   two.push_back("run.replicas=2");

@@ -69,8 +69,7 @@ nlohmann::json physics_only(nlohmann::json j) {
 }
 
 TEST(Run, SameSeedSameSummaryOtherSeedOther) {
-  auto sets = kSmall;
-  sets[1] = "run.data_sets=3";
+  auto sets = testing_util::with_set(kSmall, "run.data_sets=3");
   const nlohmann::json a = run_once(sets, "seed_a");
   const nlohmann::json b = run_once(sets, "seed_b");
   sets.push_back("run.seed=2");
@@ -83,8 +82,7 @@ TEST(Run, SameSeedSameSummaryOtherSeedOther) {
 // The engine's batch work on 1 or 2 threads: the same summary bit for bit (N = 1000 has 11
 // cells a side, so 2 threads really split the re-prediction after every kick).
 TEST(Run, SameSummaryForAnyEngineThreadCount) {
-  auto sets = kSmall;
-  sets[1] = "run.data_sets=3";
+  auto sets = testing_util::with_set(kSmall, "run.data_sets=3");
   const nlohmann::json a = run_once(sets, "threads_1", 1);
   const nlohmann::json b = run_once(sets, "threads_2", 2);
   EXPECT_EQ(physics_only(a).dump(), physics_only(b).dump());

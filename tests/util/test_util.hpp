@@ -19,6 +19,17 @@ namespace grangas::testing_util {
 // TempDir()/grangas_NAME_PID, removed if it exists (not created). The PID keeps builds that run
 // the same test at the same time (worktrees, the sanitized and the release build) apart; the
 // same NAME gives the same directory for the whole process.
+// `sets` with "KEY=VALUE" in place of the entry of the same KEY (appended if there is none):
+// overrides by key name, so a test does not depend on the order of a shared list.
+inline std::vector<std::string> with_set(std::vector<std::string> sets,
+                                         const std::string& assignment) {
+  const std::string key = assignment.substr(0, assignment.find('=') + 1);
+  for (std::string& s : sets)
+    if (s.compare(0, key.size(), key) == 0) return s = assignment, sets;
+  sets.push_back(assignment);
+  return sets;
+}
+
 inline std::filesystem::path fresh_dir(const std::string& name) {
   const std::filesystem::path d = std::filesystem::path(::testing::TempDir()) /
                                   ("grangas_" + name + "_" + std::to_string(::getpid()));
