@@ -36,7 +36,8 @@ def markdown(paper_rows, density_rows, sources):
            "(python/grangas_plots/reproduction*.py) from " + ", ".join(f"`{s}`" for s in sources) +
            "; do not edit by hand. Paper: Moon, Shattuck & Swift, PRE 64, 031303 (2001). "
            "Verdict \"agrees\": within 2 standard errors of the paper's value widened by how "
-           "precisely it can be read. Correlations are ⟨v∥v∥⟩/T = 2⟨c∥c∥⟩ "
+           "precisely it can be read; \"not resolved\": a claimed sign within 2 standard errors "
+           "of zero. Correlations are ⟨v∥v∥⟩/T = 2⟨c∥c∥⟩ "
            "(docs/measurements.md); their errors are std/√M of the per-data-set values.\n"]
     lines = paper_set_lines(paper_rows) + density_lines(density_rows, paper_rows)
     out.append(HEAD)
@@ -45,7 +46,7 @@ def markdown(paper_rows, density_rows, sources):
             k, ln["statement"], ln["source"], ln["paper"], ln["grangas"], f"**{ln['verdict']}**"))
             + " |\n")
     counts = {v: sum(ln["verdict"] == v for ln in lines)
-              for v in ("agrees", "disagrees", "not comparable")}
+              for v in ("agrees", "disagrees", "not resolved", "not comparable")}
     out.append("\n" + ", ".join(f"{n} {v}" for v, n in counts.items() if n) + ".\n")
     return "".join(out), lines
 

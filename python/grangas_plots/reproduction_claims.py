@@ -3,7 +3,8 @@
 paper, the paper's value as read from it, grangas's value ± standard error, verdict — or a line
 saying what the table lacks. Verdicts: "agrees" when grangas is within 2 standard errors of
 the paper's value widened by how precisely the value can be read from the paper; "disagrees"
-otherwise; "not comparable" when the runs cannot test the statement."""
+otherwise; "not resolved" when a claimed sign lies within 2 standard errors of zero (the runs
+neither confirm nor contradict it); "not comparable" when the runs cannot test the statement."""
 import math
 
 import numpy as np
@@ -115,7 +116,8 @@ def density_slopes(rows):
             slope, se = coef[1], math.sqrt(cov[1, 1])
             out.append(line(f"{s}, e = {e}", f"Sec. IV A, {fig}", "d a/dν > 0",
                             f"d a{k}/dν = {fmt(slope, se)} ({len(pts)} densities)",
-                            "agrees" if slope > 2 * se else "disagrees"))
+                            "agrees" if slope > 2 * se else
+                            "disagrees" if slope < -2 * se else "not resolved"))
     return out
 
 

@@ -117,3 +117,24 @@ def test_collect_joins_run_directories_and_earlier_tables(tmp_path):
     assert rows["e0.5_1nu0"].num("sonine.a2.mean") == 0.029  # kept from the table
     assert rows["e0.1_1nu0"].num("sonine.a2.mean") == 0.070  # replaced by the rerun
     assert rows["e0.5_5nu0"].num("restitution") == 0.5 and "ignored.x" not in rows["e0.5_5nu0"]
+
+
+def test_density_slope_verdicts():
+    # A slope claimed positive: "agrees" above +2 se, "disagrees" below -2 se, and "not
+    # resolved" in between (a slope of 1.5 se neither confirms nor contradicts the claim).
+    from grangas_plots.reproduction_claims import density_slopes
+    from grangas_plots.reproduction_data import Row
+
+    def rows(slope):
+        return [Row({"method": "md", "restitution": "0.1", "volume_fraction": str(nu),
+                     "sonine.a2.mean": str(0.06 + slope * nu), "sonine.a2.se": "0.001",
+                     "sonine.a4.mean": "0.01", "sonine.a4.se": "0.001"})
+                for nu in (0.05, 0.10, 0.15)]
+
+    # Three equal errors 0.001 at nu = 0.05, 0.10, 0.15: se of the slope = 0.001 / sqrt(0.005).
+    se = 0.001 / math.sqrt(0.005)
+    for slope, want in ((3 * se, "agrees"), (-3 * se, "disagrees"), (1.5 * se, "not resolved"),
+                        (-1.5 * se, "not resolved")):
+        a2 = next(l for l in density_slopes(rows(slope)) if "a2^MD" in l["statement"]
+                  and "e = 0.1" in l["statement"])
+        assert a2["verdict"] == want, (slope / se, a2)
