@@ -19,8 +19,8 @@ enum class Stream : uint32_t {
   KickGaussian = 3,
   KickSelection = 4,
   Dsmc = 5,
-  ReplicaSeed = 6,  // run/replica.hpp: seeds of the replicas of a run
-  DsmcNoise = 7,    // dsmc/noise.cpp: white-noise increments of the DSMC (Dsmc: its collisions)
+  ReplicaSeed = 6,   // run/replica.hpp: seeds of the replicas of a run
+  DsmcNoise = 7,     // dsmc/noise.cpp: white-noise increments of the DSMC (Dsmc: its collisions)
   SamplePhase = 12,  // run/replica.cpp: phase of data set k within the kick cycle
   Test = 99,
 };
@@ -45,14 +45,16 @@ class RandomStream {
     uint64_t a = next_u32() >> 5, b = next_u32() >> 6;  // 27 + 26 bits
     return (double(a * 67108864u + b) + 0.5) * (1.0 / 9007199254740992.0);
   }
-  // Unbiased integer in [0, n) by rejection (Lemire's method would also do).
+  // Unbiased integer in [0, n): the high word of r n, rejected while its low word is below
+  // 2^32 mod n (Lemire 2019). That limit is < n, so it is computed (a division) only when the
+  // low word is below n, once in 2^32 / n draws; the numbers are those of always computing it.
   uint32_t below(uint32_t n) {
-    uint32_t limit = uint32_t(-n) % n;  // 2^32 mod n
-    for (;;) {
-      uint32_t r = next_u32();
-      uint64_t m = uint64_t(r) * n;
-      if (uint32_t(m) >= limit) return uint32_t(m >> 32);
+    uint64_t m = uint64_t(next_u32()) * n;
+    if (uint32_t(m) < n) {
+      const uint32_t limit = uint32_t(-n) % n;  // 2^32 mod n
+      while (uint32_t(m) < limit) m = uint64_t(next_u32()) * n;
     }
+    return uint32_t(m >> 32);
   }
   // Standard normal by Box–Muller; the second variate is cached.
   double normal() {

@@ -2,6 +2,7 @@
 // groups in parallel, deterministic reductions.
 #include "dsmc/solver.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <numbers>
@@ -63,7 +64,19 @@ void Solver::collide() {
   // in the DSMC (no positions, no velocity correlations), so shuffling the velocities is free.
   if (groups_ > 1) {
     RandomStream rs(p_.seed, Stream::Dsmc, step, kShuffleSlot);
-    for (uint32_t i = n_ - 1; i > 0; --i) std::swap(v_[i], v_[rs.below(i + 1)]);
+    // The swap partners depend on the stream alone: drawn a batch ahead and prefetched, so the
+    // random accesses (the velocities are ~24 N bytes, beyond the caches at the paper's N)
+    // overlap instead of queueing. The same draws in the same order: the same permutation.
+    constexpr uint32_t kAhead = 32;
+    uint32_t partner[kAhead];
+    for (uint32_t i = n_ - 1; i > 0;) {
+      const uint32_t batch = std::min(kAhead, i);
+      for (uint32_t b = 0; b < batch; ++b) {
+        partner[b] = rs.below(i - b + 1);
+        __builtin_prefetch(&v_[partner[b]], 1);
+      }
+      for (uint32_t b = 0; b < batch; ++b, --i) std::swap(v_[i], v_[partner[b]]);
+    }
   }
   CollisionStep cs;
   cs.kernel = p_.kernel;
