@@ -67,7 +67,15 @@ def main(argv=None):
     d.add_argument("--blocks", type=int, default=5, help="blocks of data sets (default 5)")
     d.add_argument("--skip", type=int, help="also the numbers without the first SKIP data sets")
     d.add_argument("--out", required=True)
+    o = sub.add_parser("modes", help="run directories -> energy of the longest waves (final state)")
+    o.add_argument("dirs", nargs="+")
+    o.add_argument("--out", required=True)
     a = p.parse_args(argv)
+    if a.what == "modes":
+        from grangas_plots.reproduction_modes import table as modes_table
+        Path(a.out).write_text(modes_table(a.dirs))
+        print(f"{len(a.dirs)} runs -> {a.out}")
+        return 0
     if a.what == "transient":
         from grangas_plots.reproduction_transient import table as transient_table
         Path(a.out).write_text(transient_table(a.dirs, a.blocks, a.skip))
