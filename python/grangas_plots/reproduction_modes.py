@@ -42,14 +42,11 @@ def mode_energies(pos, vel, box_length, n):
 
 
 def final_state(run_dir):
-    import h5py
+    """(positions, velocities, box length) of a run's final.h5, by the package's H5MD reader."""
+    from grangas.trajectory import read_frames
 
-    with h5py.File(Path(run_dir) / "final.h5", "r") as f:
-        part = f["particles/all"]
-        pos = part["position/value"][()].reshape(-1, 3)
-        vel = part["velocity/value"][()].reshape(-1, 3)
-        box = float(np.ravel(part["box/edges/value"][()])[0])
-    return pos, vel, box
+    last = read_frames(Path(run_dir) / "final.h5")[-1]
+    return last.positions, last.velocities, last.box_length
 
 
 def table(run_dirs):
