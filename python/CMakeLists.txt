@@ -20,7 +20,6 @@ pybind11_add_module(_grangas
 target_include_directories(_grangas PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(_grangas PRIVATE grangas_run grangas_io grangas_measure grangas_theory
                                        grangas_engine fmt::fmt)
-target_compile_definitions(_grangas PRIVATE GRANGAS_VERSION="${PROJECT_VERSION}")
 set_target_properties(_grangas PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${GRANGAS_PYTHON_BUILD_DIR}/grangas)
 
 install(TARGETS _grangas LIBRARY DESTINATION ${GRANGAS_PYTHON_INSTALL_DIR}/grangas)

@@ -15,7 +15,7 @@ import pkgutil
 # with both on PYTHONPATH this joins them into one package (a no-op once installed).
 __path__ = pkgutil.extend_path(__path__, __name__)
 
-from ._core import CollapseError, InputError, __version__  # noqa: E402
+from ._core import CollapseError, InputError, __version__, build_info  # noqa: E402
 from .config import Config  # noqa: E402
 from .engine import Engine, initial_state  # noqa: E402
 from .runs import Run, analyze, load, resume, run  # noqa: E402
@@ -23,4 +23,4 @@ from .sweep import sweep_table  # noqa: E402
 from . import measure, theory  # noqa: E402
 
 __all__ = ["Config", "Engine", "Run", "InputError", "CollapseError", "analyze", "initial_state",
-           "load", "measure", "resume", "run", "sweep_table", "theory", "__version__"]
+           "load", "measure", "resume", "run", "sweep_table", "theory", "__version__", "build_info"]

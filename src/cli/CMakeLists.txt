@@ -10,8 +10,7 @@ add_executable(grangas
   command_analyze.cpp
   command_dsmc.cpp
 )
-target_compile_definitions(grangas PRIVATE GRANGAS_VERSION="${PROJECT_VERSION}"
-                                           GRANGAS_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}")
+target_compile_definitions(grangas PRIVATE GRANGAS_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}")
 # Where `grangas figures` / `reproduce` find python/grangas_plots and examples/ in the source tree.
 target_compile_definitions(grangas PRIVATE GRANGAS_PYTHON_SOURCE_DIR="${PROJECT_SOURCE_DIR}/python"
                                            GRANGAS_EXAMPLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}/examples")

@@ -13,6 +13,7 @@
 
 #include "cli/command.hpp"
 #include "core/errors.hpp"
+#include "io/build_info.hpp"
 #include "io/error_text.hpp"
 
 namespace {
@@ -52,7 +53,9 @@ int main(int argc, char** argv) {
       "grangas: event-driven simulation of a heated granular gas (Moon, Shattuck & "
       "Swift, PRE 64, 031303, 2001)",
       "grangas"};
-  app.set_version_flag("--version", fmt::format("grangas {}", GRANGAS_VERSION));
+  const grangas::BuildInfo& build = grangas::build_info();
+  app.set_version_flag("--version", fmt::format("grangas {} (commit {}, {}, {})", build.version,
+                                                build.commit, build.compiler, build.build_type));
   app.require_subcommand(1);
   app.footer("Run 'grangas COMMAND --help' for the options of a command.");
 

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "dsmc/simulate.hpp"
+#include "io/build_info.hpp"
 #include "measure/blocking.hpp"
 #include "theory/hcs.hpp"
 #include "theory/report.hpp"
@@ -43,6 +44,7 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   j["seed"] = config.run.seed;
   j["samples"] = s.size();
   j["status"] = "ok";
+  j["provenance"] = build_info_json();
   // As the MD: `temperature` is the time average over each interval, `snapshot` Eq. 6 at the
   // data-set instants (the temperature that scales f(c) and the a_k).
   const measure::Blocking tavg =

@@ -1,17 +1,15 @@
 // io/final_state.cpp — final.h5 through H5mdWriter (one frame; close() publishes it atomically).
 #include "io/final_state.hpp"
 
+#include "io/build_info.hpp"
 #include "io/h5md.hpp"
 
-#ifndef GRANGAS_VERSION
-#define GRANGAS_VERSION "unknown"
-#endif
 
 namespace grangas {
 
 void write_final_state(const std::filesystem::path& dir, const Snapshot& snap,
                        const std::string& config_toml, int64_t step) {
-  H5mdWriter w(dir / "final.h5", snap.box_length, snap.pos.size(), GRANGAS_VERSION, config_toml);
+  H5mdWriter w(dir / "final.h5", snap.box_length, snap.pos.size(), creator_version(), config_toml);
   w.append(snap, step);
   w.close();
 }

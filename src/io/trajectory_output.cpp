@@ -8,12 +8,10 @@
 #include <utility>
 
 #include "io/atomic_file.hpp"
+#include "io/build_info.hpp"
 #include "io/h5md.hpp"
 #include "io/xyz_dump.hpp"
 
-#ifndef GRANGAS_VERSION
-#define GRANGAS_VERSION "unknown"
-#endif
 
 namespace grangas {
 namespace {
@@ -54,7 +52,7 @@ TrajectoryOutput::TrajectoryOutput(const OutputConfig& output, const std::filesy
   const std::string& f = output.snapshot_format;
   const std::filesystem::path h5 = dir / "trajectory.h5";
   if ((f == "h5md" || f == "all") && keep_frames == 0)
-    h5md_ = std::make_unique<H5mdWriter>(h5, box_length, n_particles, GRANGAS_VERSION, config_toml);
+    h5md_ = std::make_unique<H5mdWriter>(h5, box_length, n_particles, creator_version(), config_toml);
   if ((f == "h5md" || f == "all") && keep_frames > 0)
     h5md_ =
         std::make_unique<H5mdWriter>(H5mdWriter::resume(h5, box_length, n_particles, keep_frames));

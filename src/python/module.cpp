@@ -6,6 +6,7 @@
 
 #include "core/errors.hpp"
 #include "core/exit_codes.hpp"
+#include "io/build_info.hpp"
 #include "python/bindings.hpp"
 
 namespace grangas::python {
@@ -48,7 +49,13 @@ py::dict make_dict(std::initializer_list<Item> items) {
 PYBIND11_MODULE(_grangas, m) {
   namespace gp = grangas::python;
   m.doc() = "compiled core of grangas (use the package `grangas`, docs/python.md)";
-  m.attr("__version__") = GRANGAS_VERSION;
+  m.attr("__version__") = grangas::build_info().version;
+  // The source commit and compiler, as in summary.json's "provenance" (io/build_info.hpp).
+  const grangas::BuildInfo& b = grangas::build_info();
+  m.attr("build_info") = gp::make_dict({{"version", pybind11::str(b.version)},
+                                        {"commit", pybind11::str(b.commit)},
+                                        {"compiler", pybind11::str(b.compiler)},
+                                        {"build_type", pybind11::str(b.build_type)}});
   // The exit codes of core/exit_codes.hpp, so the Python layer spells none of them.
   m.attr("EXIT_OK") = grangas::kExitOk;
   m.attr("EXIT_FAILURE") = grangas::kExitFailure;

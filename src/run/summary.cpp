@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
+#include "io/build_info.hpp"
 #include "measure/blocking.hpp"
 #include "theory/enskog.hpp"
 #include "theory/report.hpp"
@@ -34,6 +35,7 @@ nlohmann::json make_summary(const SummaryInputs& in) {
   j["seed"] = in.config.run.seed;
   j["samples"] = s.size();
   j["status"] = in.failure.empty() ? "ok" : "failed";
+  j["provenance"] = build_info_json();
   if (!in.failure.empty()) j["error"] = in.failure;
   // The steady temperature is the time average over each interval (the KE integral), not a
   // value at one instant of the kick cycle (docs/measurements.md); "snapshot" is Eq. 6 at

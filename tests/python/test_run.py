@@ -6,6 +6,7 @@ checkpoint and raises KeyboardInterrupt, and grangas.resume finishes the run bit
 """
 import json
 import os
+import pathlib
 import signal
 import subprocess
 import sys
@@ -34,6 +35,24 @@ def test_run_matches_cli(exe, tiny, tmp_path):
     assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
     assert isinstance(r, grangas.Run) and r.exit_code == 0
     assert r.summary["n_particles"] == 256 and r.config == tiny
+
+
+def test_summaries_name_the_build(exe, tiny, tmp_path):
+    """summary.json of `run` and `dsmc`, and `grangas --version`, name the commit of the source."""
+    r = grangas.run(tiny, out=tmp_path / "md", progress=False)
+    cli(exe, "dsmc", tmp_path / "md" / "config.toml", "--out", tmp_path / "dsmc", "-q")
+    dsmc = json.loads((tmp_path / "dsmc" / "summary.json").read_text())
+    info = grangas.build_info
+    assert r.summary["provenance"] == info and dsmc["provenance"] == info
+    assert info["version"] == grangas.__version__
+    assert info["commit"] in cli(exe, "--version").stdout
+    src = pathlib.Path(__file__).resolve().parents[2]
+    head = subprocess.run(["git", "-C", src, "rev-parse", "HEAD"], capture_output=True, text=True)
+    if head.returncode == 0:  # a git checkout: the commit the binary was built from
+        short = info["commit"].removesuffix("-dirty").rsplit("-g", 1)[-1]
+        assert len(short) >= 7 and head.stdout.startswith(short)
+    else:
+        assert info["commit"] == "unknown"
 
 
 def test_run_refuses_a_directory_with_a_run(exe, tiny, tmp_path):
