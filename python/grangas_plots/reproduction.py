@@ -6,6 +6,7 @@ drift from the data.
     python3 -m grangas_plots reproduction table --paper-set TABLE.csv [--density CSV ...]
             [--figure density_scan.png] --out table.md
     python3 -m grangas_plots reproduction transient RUN_DIRS... [--blocks 5] [--skip K] --out F.md
+    python3 -m grangas_plots reproduction runs TABLE.csv [--old-start POINT...] --out F.md
 
 ``collect`` flattens run directories (a ``grangas reproduce`` output such as the quick set or
 the full set, a sweep) into a table, joined with the rows of any tables named among them; a
@@ -13,6 +14,7 @@ the full set, a sweep) into a table, joined with the rows of any tables named am
 ``table`` reads the paper-set table (the e sweep at 5 nu_0 and the density sweeps at e = 0.1
 and 0.5) and the density-scan tables (MD at many nu, and DSMC rows), and writes the Markdown.
 ``transient`` tells whether runs were steady over their data sets (reproduction_transient.py).
+``runs`` writes a table's runs one per line (reproduction_runs.py).
 """
 import argparse
 import sys
@@ -70,7 +72,17 @@ def main(argv=None):
     o = sub.add_parser("modes", help="run directories -> energy of the longest waves (final state)")
     o.add_argument("dirs", nargs="+")
     o.add_argument("--out", required=True)
+    r = sub.add_parser("runs", help="table -> one line per run (Markdown)")
+    r.add_argument("table")
+    r.add_argument("--old-start", nargs="*", default=[], help="points run from the old start")
+    r.add_argument("--out", required=True)
     a = p.parse_args(argv)
+    if a.what == "runs":
+        from grangas_plots.reproduction_runs import table as runs_table
+        rows = read_table(a.table)
+        Path(a.out).write_text(runs_table(rows, a.old_start))
+        print(f"{len(rows)} runs -> {a.out}")
+        return 0
     if a.what == "modes":
         from grangas_plots.reproduction_modes import table as modes_table
         Path(a.out).write_text(modes_table(a.dirs))

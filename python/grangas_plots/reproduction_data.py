@@ -15,7 +15,7 @@ from pathlib import Path
 KEEP = ("point", "method", "status", "restitution", "volume_fraction", "n_particles",
         "samples", "data_sets", "box_length", "temperature.", "collision_frequency.",
         "sonine.", "tail.", "correlation.", "theory.a2_", "theory.a3_", "collapse.guarded",
-        "collapse.tc_fraction")
+        "collapse.tc_fraction", "provenance.")
 
 
 def _flatten(node, prefix, out):

@@ -91,6 +91,35 @@ def test_committed_table_is_what_the_committed_tables_give(tmp_path):
         os.chdir(cwd)
 
 
+def test_run_table_lines_are_the_table_rows(tmp_path):
+    # One line per run, sorted by (k nu_0, e); ± is the table's se, or std/sqrt(M) without one.
+    out = tmp_path / "runs.md"
+    assert reproduction.main(["runs", str(PAPER), "--old-start", "e0.5_5nu0",
+                              "--out", str(out)]) == 0
+    lines = out.read_text().splitlines()
+    assert lines[0].endswith("| start |")
+    rows = [ln for ln in lines[2:] if ln.startswith("| 0.1 | 5ν₀") or ln.startswith("| 0.5 | 5ν₀")]
+    assert rows[0] == ("| 0.1 | 5ν₀ | 8,000 | 0.1200 ± 0.0020 | 0.0360 ± 0.0010 | "
+                       "0.900 ± 0.100 | — | 0.150 / 0.330 | new |")
+    assert rows[1].startswith("| 0.5 | 5ν₀ | 8,000 | 0.0200 ± 0.0010 |") and rows[1].endswith("| old |")
+    ks = [int(ln.split(" | ")[1].removesuffix("ν₀")) for ln in lines[2:] if ln.startswith("| ")]
+    assert ks == sorted(ks)
+    out2 = tmp_path / "runs2.md"
+    reproduction.main(["runs", str(PAPER), "--out", str(out2)])
+    assert "start" not in out2.read_text()  # no old-start point, no column
+
+
+def test_committed_run_table_is_in_the_readme(tmp_path):
+    # docs/reproduction/README.md quotes the run table that its committed table gives, verbatim.
+    spec = json.loads((ROOT / "docs" / "reproduction" / "table_sources.json").read_text())
+    entry = spec["runs"]
+    out = tmp_path / "runs.md"
+    assert reproduction.main(["runs", str(ROOT / entry["table"]), "--old-start",
+                              *entry.get("old_start", []), "--out", str(out)]) == 0
+    assert out.read_text() in (ROOT / entry["in"]).read_text(), \
+        f"{entry['in']}'s run table differs from {entry['table']}: regenerate it (its README)"
+
+
 def _fake_run(root, name, a2, e=0.5):
     d = root / name
     d.mkdir(parents=True)
