@@ -1,4 +1,6 @@
 // engine/predict.cpp — predicting one particle's next event (collisions and cell crossings).
+#include <cmath>
+
 #include "engine/engine.hpp"
 #include "engine/pair_time.hpp"
 
@@ -98,18 +100,27 @@ void Engine::predict_cells(uint32_t i, int axis, int dir, uint32_t skip) {
   }
 }
 
-// Branch-free over the three axes (the signs of v are unpredictable); the result is that of
-// testing the axes in order 0, 1, 2 and keeping the first strictly earliest wall.
+// Branch-free over the signs of v (unpredictable); the result is that of testing the axes in
+// order 0, 1, 2 and keeping the first strictly earliest wall. A wall farther than the particle
+// goes before the horizon (with a margin far above the round-off of x) cannot be crossed before
+// it: its division is skipped, which changes t_cross in no case. In a heated run the horizon is
+// the next kick, ~0.03 sigma of flight away, so this skips most divisions.
 void Engine::predict_crossing(uint32_t i) {
   const Particle& a = part_[i];
   Event& e = ev_[i];
   const double w = grid_.width(), tn = t_now_;
+  const double reach = (horizon_ - a.t) + 1e-9 * (std::abs(horizon_) + 1.0);
   double tk[3];
   for (int k = 0; k < 3; ++k) {
     const double v = a.v[k];
     const double c = double(CellGrid::coord(a.cell, k));
     const double wall = (c + (v > 0 ? 1.0 : 0.0)) * w;
-    double x = a.t + (wall - a.r[k]) / v;
+    const double dist = wall - a.r[k];
+    if (dist * v > 0 && std::abs(dist) > std::abs(v) * reach) {  // reaches it after the horizon
+      tk[k] = EventTree::kNever;
+      continue;
+    }
+    double x = a.t + dist / v;
     x = x < tn ? tn : x;  // a hair outside its cell by round-off: cross now
     tk[k] = v == 0 ? EventTree::kNever : x;
   }
