@@ -3,8 +3,9 @@
 paper, the paper's value as read from it, grangas's value ± standard error, verdict — or a line
 saying what the table lacks. Verdicts: "agrees" when grangas is within 2 standard errors of
 the paper's value widened by how precisely the value can be read from the paper; "disagrees"
-otherwise; "not resolved" when a claimed sign lies within 2 standard errors of zero (the runs
-neither confirm nor contradict it); "not comparable" when the runs cannot test the statement."""
+otherwise; "not resolved" when a claimed sign lies within 2 standard errors of zero, or when the
+number was still drifting over the runs' data sets (the runs neither confirm nor contradict
+it); "not comparable" when the runs cannot test the statement."""
 import math
 
 import numpy as np
@@ -145,21 +146,55 @@ def tail_exponent(rows):
     return out
 
 
+def _scaled(err, chi2):
+    """A fit error scaled by sqrt(chi2/dof) where that exceeds 1 (the PDG scale factor): the
+    shells of <v|| v||>(r) are correlated, so the fit's own error is too small."""
+    return err * math.sqrt(max(1.0, chi2)) if math.isfinite(chi2) else err
+
+
 def alpha_range(rows):
     s, src = "long-range ⟨v∥v∥⟩ ∝ r^−(1+α), 0.2 < α < 0.3", "Sec. IV B 1, Figs. 10, 11"
     # An elastic gas has no long-range correlations at equilibrium: its fitted alpha means nothing.
     runs = [r for r in at(rows) if math.isfinite(r.num("correlation.alpha")) and r.e < 1.0]
     if not runs:
         return missing(s, src, "0.2–0.3", "correlations measured")
-    vals = [(r.num("correlation.alpha"), r.num("correlation.alpha_err")) for r in runs]
+    vals = [(r.num("correlation.alpha"),
+             _scaled(r.num("correlation.alpha_err"), r.num("correlation.alpha_chi2_dof")))
+            for r in runs]
     lo, hi = min(v for v, _ in vals), max(v for v, _ in vals)
     big = min(r.num("box_length") for r in runs)
     text = f"α from {lo:.3g} to {hi:.3g} over {len(runs)} runs"
     if big < 60:  # the fit window 2..20 sigma needs r << L/2: the quick boxes are 27..46 sigma
         return line(s, src, "0.2–0.3", text + f" (boxes ≥ {big:.3g}σ: too small)",
                     "not comparable")
-    inside = all(0.2 - 2 * e <= a <= 0.3 + 2 * e for a, e in vals)
-    return line(s, src, "0.2–0.3", text, "agrees" if inside else "disagrees")
+
+    def inside(a, e):
+        return 0.2 - 2 * e <= a <= 0.3 + 2 * e
+    # Still building up? alpha of the second half of the data sets against the first; a run
+    # whose table row has no halves counts with its summary alpha, steadiness unknown.
+    late, drifting, with_halves = [], 0, []
+    for r, (a, e) in zip(runs, vals):
+        a1, a2 = r.num("correlation.alpha_first_half"), r.num("correlation.alpha_second_half")
+        if not (math.isfinite(a1) and math.isfinite(a2)):
+            late.append((r, a, e, None))
+            continue
+        e1, e2 = r.num("correlation.alpha_first_half_se"), r.num("correlation.alpha_second_half_se")
+        drift = abs(a1 - a2) > 2 * math.hypot(e1, e2)
+        drifting += drift
+        late.append((r, a2, e2, drift))
+        with_halves.append(a2)
+    if with_halves:
+        text += (f"; over the second half of the data sets {min(with_halves):.3g} to "
+                 f"{max(with_halves):.3g} ({len(with_halves)} runs with per-set data), changed "
+                 f"from the first half by more than 2σ in {drifting} (jackknife errors)")
+    if all(inside(a, e) for _, a, e, _ in late):
+        return line(s, src, "0.2–0.3", text, "agrees")
+    # Outside the band: a run that was steady contradicts the claim; one still drifting cannot.
+    steady_out = [(r, a, e) for r, a, e, d in late if d is False and not inside(a, e)]
+    if steady_out:
+        text += "; steady and outside: " + ", ".join(
+            f"e = {r.e:g}, {round(r.nu / NU0):d}ν₀: {fmt(a, e)}" for r, a, e in steady_out)
+    return line(s, src, "0.2–0.3", text, "disagrees" if steady_out else "not resolved")
 
 
 def contact_values(rows):

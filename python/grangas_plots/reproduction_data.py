@@ -11,6 +11,8 @@ import json
 import math
 from pathlib import Path
 
+import numpy as np
+
 # Columns kept by collect (the reproduction table needs no others); a prefix keeps a subtree.
 KEEP = ("point", "method", "status", "restitution", "volume_fraction", "n_particles",
         "samples", "data_sets", "box_length", "temperature.", "collision_frequency.",
@@ -42,6 +44,43 @@ def _run_dirs(root, depth=3):
             yield from _run_dirs(sub, depth - 1)
 
 
+def alpha_jackknife(r, sets, window):
+    """(alpha, its delete-one jackknife standard error) of the mean over data sets of the
+    curves `sets` (M x shells), fitted as the summary is (reproduction_transient.power_law,
+    weighted by std / sqrt(M) per shell). The fit's own error is no guide to a run's alpha:
+    neighbouring shells are correlated and chi2/dof is 10-100 (the curve is not a pure power
+    law over the window), while the data sets are independent."""
+    from grangas_plots.reproduction_transient import power_law
+
+    def alpha(c):
+        se = np.std(c, axis=0, ddof=1) / math.sqrt(len(c))
+        return power_law(r, np.mean(c, axis=0), se, *window)[0]
+    sets = np.asarray(sets, float)
+    n = len(sets)
+    jack = np.array([alpha(np.delete(sets, i, axis=0)) for i in range(n)])
+    return alpha(sets), float(math.sqrt((n - 1) / n * np.sum((jack - jack.mean()) ** 2)))
+
+
+def _alpha_halves(run):
+    """alpha over the first and over the second half of the data sets (results.h5), each with
+    its jackknife standard error: whether the long-range correlations were still building up.
+    Empty without per-set correlations."""
+    if not (run / "results.h5").is_file():
+        return {}
+    from grangas_plots.reproduction_transient import per_set
+    d = per_set(run)
+    m = len(d["T"])
+    if "par" not in d or m < 8:
+        return {}
+    out = {}
+    for name, (a, b) in (("first_half", (0, m // 2)), ("second_half", (m // 2, m))):
+        alpha, se = alpha_jackknife(d["r"], d["par"][a:b], d["window"])
+        if math.isfinite(alpha) and math.isfinite(se):
+            out[f"correlation.alpha_{name}"] = alpha
+            out[f"correlation.alpha_{name}_se"] = se
+    return out
+
+
 def collect(dirs):
     """Rows (dicts) of the finished runs (status ok) at or below dirs, sorted by name. An entry
     of dirs that is a CSV table (an earlier collect's) contributes its ok rows, so that runs
@@ -64,6 +103,8 @@ def collect(dirs):
             row = {k: v for k, v in flat.items() if _kept(k)}
             row["point"] = run.name.removesuffix(".out")
             row.setdefault("method", "md")
+            if row["method"] == "md":  # the DSMC has no positions, so no correlations
+                row.update(_alpha_halves(run))
             rows[(row["method"], row["point"])] = row
     return [rows[k] for k in sorted(rows)]
 

@@ -167,3 +167,28 @@ def test_density_slope_verdicts():
         a2 = next(l for l in density_slopes(rows(slope)) if "a2^MD" in l["statement"]
                   and "e = 0.1" in l["statement"])
         assert a2["verdict"] == want, (slope / se, a2)
+
+
+def test_alpha_verdict_weighs_whether_alpha_was_still_drifting():
+    from grangas_plots.reproduction_claims import NU_MAIN, alpha_range
+    from grangas_plots.reproduction_data import Row
+
+    def run(e, first, second, se=0.01):
+        return Row({"point": f"e{e}_5nu0", "method": "md", "restitution": str(e),
+                    "volume_fraction": str(NU_MAIN), "box_length": "105.3",
+                    "correlation.alpha": str((first + second) / 2),
+                    "correlation.alpha_err": "0.005", "correlation.alpha_chi2_dof": "1",
+                    "correlation.alpha_first_half": str(first),
+                    "correlation.alpha_first_half_se": str(se),
+                    "correlation.alpha_second_half": str(second),
+                    "correlation.alpha_second_half_se": str(se)})
+    # Above the band but still falling (0.6 -> 0.4, 14 sigma): the runs cannot tell.
+    falling = [run(0.1, 0.6, 0.4), run(0.5, 0.55, 0.38)]
+    assert alpha_range(falling)["verdict"] == "not resolved"
+    # A steady run above the band (0.38 in both halves) contradicts the claim, and is named.
+    ln = alpha_range(falling + [run(0.9, 0.38, 0.38)])
+    assert ln["verdict"] == "disagrees" and "steady and outside: e = 0.9, 5ν₀" in ln["grangas"]
+    # Every second half inside 0.2-0.3 (within 2 se): agrees, drifting or not.
+    assert alpha_range([run(0.1, 0.5, 0.31), run(0.9, 0.25, 0.25)])["verdict"] == "agrees"
+    # Drift within 2 sigma is no drift: 0.40 vs 0.38 with se 0.01 each (1.4 sigma).
+    assert alpha_range([run(0.9, 0.40, 0.38)])["verdict"] == "disagrees"

@@ -49,3 +49,23 @@ def test_all_data_sets_give_the_summary(tmp_path):
     assert reproduction.main(["transient", str(tmp_path / "r"), "--blocks", "3", "--skip", "2",
                               "--out", str(out)]) == 0
     assert out.read_text() == text
+
+
+def test_alpha_jackknife_error_is_the_spread_of_alpha_over_replicas():
+    # Curves b r^-(1+alpha) with independent noise of 4 % per shell and data set: the jackknife
+    # standard error of one replica's alpha (20 data sets) must be the spread of alpha over 300
+    # replicas. The std over 300 is known to ~4 %; one jackknife se scatters by ~1/sqrt(2 * 19),
+    # so their mean over 300 is known to ~1 %: a 10 % band is over 2 sigma of both.
+    from grangas_plots.reproduction_data import alpha_jackknife
+    rng = np.random.default_rng(5)
+    r = np.arange(1.0, 30.0, 0.25)
+    y = 0.2 * r ** -1.4
+    alphas, ses = [], []
+    for _ in range(300):
+        sets = y * (1 + 0.04 * rng.standard_normal((20, len(r))))
+        a, se = alpha_jackknife(r, sets, (2.0, 20.0))
+        alphas.append(a)
+        ses.append(se)
+    spread = np.std(alphas, ddof=1)
+    assert np.mean(alphas) == pytest.approx(0.4, abs=3 * spread / math.sqrt(300) + 1e-3)
+    assert np.mean(ses) == pytest.approx(spread, rel=0.10)
