@@ -25,7 +25,7 @@ measure::Blocking over_sets(const std::vector<SetRecord>& sets, F field) {
   return measure::blocking(x);
 }
 template <class F>
-nlohmann::json mean_std(const std::vector<SetRecord>& sets, F field) {
+nlohmann::json blocked(const std::vector<SetRecord>& sets, F field) {
   return measure::blocking_json(over_sets(sets, field));
 }
 
@@ -53,9 +53,9 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   j["temperature"] = measure::blocking_json(tavg);
   j["temperature"]["target"] = p.temperature;
   j["temperature"]["time_average"] = t_avg;
-  j["temperature"]["snapshot"] = mean_std(s, [](const SetRecord& x) { return x.temperature; });
+  j["temperature"]["snapshot"] = blocked(s, [](const SetRecord& x) { return x.temperature; });
   const double t_ref = s.empty() ? p.temperature : t_avg;
-  j["collision_frequency"] = mean_std(s, [](const SetRecord& x) { return x.collision_frequency; });
+  j["collision_frequency"] = blocked(s, [](const SetRecord& x) { return x.collision_frequency; });
   j["collision_frequency"]["enskog"] = plan_collision_frequency(p, t_ref);
   double pmax = 0;
   for (const SetRecord& x : s) pmax = std::max(pmax, x.momentum);
