@@ -146,21 +146,13 @@ def tail_exponent(rows):
     return out
 
 
-def _scaled(err, chi2):
-    """A fit error scaled by sqrt(chi2/dof) where that exceeds 1 (the PDG scale factor): the
-    shells of <v|| v||>(r) are correlated, so the fit's own error is too small."""
-    return err * math.sqrt(max(1.0, chi2)) if math.isfinite(chi2) else err
-
-
 def alpha_range(rows):
     s, src = "long-range ⟨v∥v∥⟩ ∝ r^−(1+α), 0.2 < α < 0.3", "Sec. IV B 1, Figs. 10, 11"
     # An elastic gas has no long-range correlations at equilibrium: its fitted alpha means nothing.
     runs = [r for r in at(rows) if math.isfinite(r.num("correlation.alpha")) and r.e < 1.0]
     if not runs:
         return missing(s, src, "0.2–0.3", "correlations measured")
-    vals = [(r.num("correlation.alpha"),
-             _scaled(r.num("correlation.alpha_err"), r.num("correlation.alpha_chi2_dof")))
-            for r in runs]
+    vals = [(r.num("correlation.alpha"), r.num("correlation.alpha_err")) for r in runs]
     lo, hi = min(v for v, _ in vals), max(v for v, _ in vals)
     big = min(r.num("box_length") for r in runs)
     text = f"α from {lo:.3g} to {hi:.3g} over {len(runs)} runs"

@@ -47,9 +47,11 @@ def _run_dirs(root, depth=3):
 def alpha_jackknife(r, sets, window):
     """(alpha, its delete-one jackknife standard error) of the mean over data sets of the
     curves `sets` (M x shells), fitted as the summary is (reproduction_transient.power_law,
-    weighted by std / sqrt(M) per shell). The fit's own error is no guide to a run's alpha:
-    neighbouring shells are correlated and chi2/dof is 10-100 (the curve is not a pure power
-    law over the window), while the data sets are independent."""
+    weighted by std / sqrt(M) per shell). The fit's own error assumes independent shells,
+    which neighbouring shells are not; the jackknife over the (independent) data sets does
+    not. In the full-scale runs the two come out within a factor ~1.5 of each other, while
+    chi2/dof is 10-100: the curve is not a pure power law over the window, a systematic that
+    neither error contains."""
     from grangas_plots.reproduction_transient import power_law
 
     def alpha(c):
