@@ -1,0 +1,53 @@
+#!/bin/bash
+# The full-scale set (docs/reproduction/README.md): its runs, then everything committed from them.
+#   bash docs/reproduction/assemble_full.sh run GRANGAS_EXE OUT [-j K]   # runs, resuming (hours)
+#   bash docs/reproduction/assemble_full.sh tables GRANGAS_EXE RUN_DIR...  # tables and figures
+# `run` is `grangas reproduce --full` without figures. `tables` joins the committed
+# full_table.csv with the run directories given (a newer run directory replaces its point's
+# row: sessions 4-7 ran the set on different days, docs/reproduction/README.md says which),
+# then regenerates table_full.md, the README's run table, transient_5nu0.md, modes_5nu0.md and
+# full_figures/. Run from the repository root; PYTHON (default /usr/bin/python3) needs numpy,
+# h5py and matplotlib, and PYTHONPATH must reach python/ and the built grangas module.
+set -eu
+what=$1 exe=$2
+shift 2
+py=${PYTHON:-/usr/bin/python3}
+here=docs/reproduction
+case $what in
+  run)
+    out=$1
+    shift
+    nice -n 19 "$exe" reproduce --full --no-figures -o "$out" "$@"
+    ;;
+  tables)
+    p="$py -m grangas_plots reproduction"
+    $p collect $here/full_table.csv "$@" --out $here/full_table.csv
+    dens="$here/density_scan/scan_e0.5.csv $here/density_scan/scan_e0.1.csv $here/density_scan/dsmc.csv"
+    $p table --paper-set $here/full_table.csv --density $dens --out $here/table_full.md
+    # The run table quoted in README.md (checked verbatim by python.test_reproduction_table).
+    old=$($py -c "import json; print(' '.join(json.load(open('$here/table_sources.json'))['runs'].get('old_start', [])))")
+    $p runs $here/full_table.csv --old-start $old --out /tmp/grangas_runs.md
+    $py - "$here/README.md" /tmp/grangas_runs.md <<'PY'
+import sys
+readme, runs = sys.argv[1], open(sys.argv[2]).read()
+t = open(readme).read()
+a = t.index("| e | ν | N | a2 | a4 |")
+b = t.index("\n\n", t.index("| DSMC: e", a)) + 1
+open(readme, "w").write(t[:a] + runs + t[b:])
+PY
+    at5=(); for d in "$@"; do case $(basename "$d") in e*_5nu0) at5+=("$d") ;; esac; done
+    if [ ${#at5[@]} -gt 0 ]; then
+      $p transient "${at5[@]}" --skip 25 --out $here/transient_5nu0.md
+      $p modes "${at5[@]}" --out $here/modes_5nu0.md
+    fi
+    rm -rf $here/full_figures
+    tmp=$(mktemp -d)
+    for d in "$@"; do ln -s "$(cd "$d" && pwd)" "$tmp/$(basename "$d")"; done
+    "$exe" figures "$tmp" --out $here/full_figures --format png --no-report
+    rm -rf "$tmp"
+    ;;
+  *)
+    echo "usage: $0 run GRANGAS_EXE OUT [-j K] | tables GRANGAS_EXE RUN_DIR..." >&2
+    exit 2
+    ;;
+esac
