@@ -28,20 +28,19 @@ def power_law(r, y, se, lo, hi):
 
 
 def per_set(run_dir):
-    """T, a2 and <v|| v||>(r) of every data set of a run (results.h5), and its fit window."""
-    import h5py
+    """T, a2 and <v|| v||>(r) of every data set of a run (results.h5, read by grangas.results),
+    and its fit window."""
+    from grangas import results
 
-    run_dir = Path(run_dir)
-    config = tomllib.loads((run_dir / "config.toml").read_text())
+    path = Path(run_dir) / "results.h5"
+    config = tomllib.loads(results.read_config_text(path))
     window = config.get("measure", {}).get("power_law_window", [2.0, 20.0])
-    with h5py.File(run_dir / "results.h5", "r") as f:
-        son = f["sonine/orthogonality"]
-        k = list(son["k"][:])
-        out = {"T": f["thermo/temperature/per_set"][:, 0],
-               "a2": son["per_set"][:, k.index(2)], "window": window}
-        if "correlation/parallel" in f:
-            out["r"] = f["correlation/parallel/r"][:]
-            out["par"] = f["correlation/parallel/per_set"][:]
+    son = results.read_curve(path, "sonine/orthogonality")
+    out = {"T": results.read_curve(path, "thermo/temperature").per_set[:, 0],
+           "a2": son.per_set[:, list(son.axis).index(2)], "window": window}
+    if "correlation/parallel" in results.curve_names(path):
+        par = results.read_curve(path, "correlation/parallel")
+        out["r"], out["par"] = par.axis, par.per_set
     return out
 
 
