@@ -1,11 +1,15 @@
 # Writes io/build_info.cpp with the version and the source commit (run at build time by a
 # custom target, so a new commit is picked up without re-running CMake). The file is replaced
-# only when its text changes: a rebuild without a new commit recompiles nothing.
+# only when its text changes (a new commit, or the tree turning dirty or clean), so a rebuild
+# otherwise recompiles nothing. "-dirty" does not tell two uncommitted trees apart.
 # In: SRC (source tree), OUT (file to write), VERSION, COMPILER, BUILD_TYPE.
 set(commit "unknown")
 find_package(Git QUIET)
 if(GIT_FOUND AND EXISTS "${SRC}/.git")
-  execute_process(COMMAND "${GIT_EXECUTABLE}" -C "${SRC}" describe --always --dirty --abbrev=12
+  # --no-optional-locks: describe --dirty refreshes the index, and must not hold index.lock
+  # against a `git commit` in the tree during a build. --long: <tag>-<n>-g<hash> on a tag too.
+  execute_process(COMMAND "${GIT_EXECUTABLE}" --no-optional-locks -C "${SRC}" describe --always
+                          --dirty --long --abbrev=12
                   OUTPUT_VARIABLE commit OUTPUT_STRIP_TRAILING_WHITESPACE
                   RESULT_VARIABLE rc ERROR_QUIET)
   if(NOT rc EQUAL 0 OR commit STREQUAL "")

@@ -30,13 +30,13 @@ target_link_libraries(grangas_io PRIVATE hdf5::hdf5_hl hdf5::hdf5)
 target_sources(grangas_io PRIVATE h5md.cpp h5md_reader.cpp h5_ids.cpp xyz_dump.cpp
                                   initial_state_file.cpp final_state.cpp
                                   trajectory_output.cpp)
-# Provenance (io/build_info.hpp): regenerated on every build, rewritten only on a new commit.
+# Provenance (io/build_info.hpp): regenerated on every build, rewritten only when it changes.
 set(GRANGAS_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)
 add_custom_target(grangas_build_info
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${GRANGAS_BUILD_INFO_CPP}
           -DVERSION=${PROJECT_VERSION}
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
-          -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -P ${PROJECT_SOURCE_DIR}/cmake/GrangasBuildInfo.cmake
+          -DBUILD_TYPE=$<CONFIG> -P ${PROJECT_SOURCE_DIR}/cmake/GrangasBuildInfo.cmake
   BYPRODUCTS ${GRANGAS_BUILD_INFO_CPP}
   COMMENT "grangas build info (version, commit)" VERBATIM)
 target_sources(grangas_io PRIVATE ${GRANGAS_BUILD_INFO_CPP})

@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,7 @@ namespace grangas::measure {
 
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMaxLag1 = 0.99;  // tau_int <= 99.5 data sets from the lag-1 estimate
 
 struct Level {
   double se, err;
@@ -28,6 +30,40 @@ Level level_of(const std::vector<double>& y) {
   const double se = std::sqrt(c0 / double(m - 1));
   return {se, se / std::sqrt(2.0 * double(m - 1)), m};
 }
+std::vector<double> x_finite_mean_removed(const std::vector<double>& x, double mean) {
+  std::vector<double> y;
+  for (double v : x)
+    if (std::isfinite(v)) y.push_back(v - mean);
+  return y;
+}
+
+// Short series (the paper's M = 50): blocks of a few data sets leave too few blocks for the
+// plateau rule to see a correlation time of a few sets (AR(1) with tau_int = 2 at n = 50: it
+// reports 0.55 on average, the se low by half). So the lag-1 autocorrelation r is estimated
+// too, with Kendall's bias correction r + (1 + 3r)/n; when that is significant (above
+// 2/sqrt(n), Bartlett: 2 % false alarms for independent sets) and the largest blocks are
+// shorter than 8 times the AR(1) value tau = (1 + r)/(2 (1 - r)) (so that the plateau rule
+// cannot have resolved it), that tau raises se where it exceeds the plateau's. Long series
+// keep the plateau rule's model-free answer; `converged` stays its verdict in every case.
+void ar1_check(const std::vector<double>& y, double largest_block, Blocking& b) {
+  const std::size_t n = y.size();
+  double c0 = 0, c1 = 0;
+  for (std::size_t i = 0; i < n; ++i) c0 += y[i] * y[i];
+  for (std::size_t i = 0; i + 1 < n; ++i) c1 += y[i] * y[i + 1];
+  if (!(c0 > 0)) return;
+  const double r = c1 / c0;
+  b.lag1 = std::min(r + (1.0 + 3.0 * r) / double(n), kMaxLag1);
+  if (!(b.lag1 > 2.0 / std::sqrt(double(n)))) return;
+  const double tau = (1.0 + b.lag1) / (2.0 * (1.0 - b.lag1));
+  if (largest_block >= 8.0 * tau) return;
+  b.correlated = true;
+  const double se = b.se_naive * std::sqrt(2.0 * tau);
+  if (se > b.se) {
+    b.se = se;
+    // From var(r) = (1 - r^2)/n: the relative error of sqrt(tau) is 1/sqrt(n (1 - r^2)).
+    b.se_err = se / std::sqrt(double(n) * (1.0 - b.lag1 * b.lag1));
+  }
+}
 }  // namespace
 
 Blocking blocking(const std::vector<double>& x) {
@@ -38,7 +74,7 @@ Blocking blocking(const std::vector<double>& x) {
   b.n = y.size();
   if (b.n < 2) {
     b.mean = b.n ? y[0] : kNaN;
-    b.std = b.se = b.se_err = b.se_naive = b.tau_int = kNaN;
+    b.std = b.se = b.se_err = b.se_naive = b.tau_int = b.lag1 = kNaN;
     b.converged = false;
     return b;
   }
@@ -81,6 +117,7 @@ Blocking blocking(const std::vector<double>& x) {
   b.correlated = chosen > 0;
   b.se = levels[size_t(chosen)].se;
   b.se_err = levels[size_t(chosen)].err;
+  ar1_check(x_finite_mean_removed(x, b.mean), std::ldexp(1.0, top), b);
   b.tau_int = b.se_naive > 0 ? 0.5 * (b.se / b.se_naive) * (b.se / b.se_naive) : 0.5;
   return b;
 }
@@ -95,6 +132,7 @@ nlohmann::json blocking_json(const Blocking& b) {
           {"se", finite_or_null(b.se)},
           {"se_err", finite_or_null(b.se_err)},
           {"tau_int", finite_or_null(b.tau_int)},
+          {"lag1", finite_or_null(b.lag1)},
           {"correlated", b.correlated},
           {"converged", b.converged}};
 }

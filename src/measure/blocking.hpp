@@ -3,8 +3,10 @@
 //
 // What it offers: blocking(x) -> mean, std over data sets (the paper's error bar, Sec. II),
 // the standard error of the mean with its own uncertainty, the integrated autocorrelation
-// time, and two flags: `correlated` (the plateau lies above the naive error) and
-// `converged` (a plateau was seen at all). One implementation for MD, DSMC and pooled
+// time, and two flags: `correlated` (the plateau lies above the naive error, or the lag-1
+// autocorrelation is significant) and `converged` (a plateau was seen at all). For short
+// series the lag-1 (AR(1)) estimate backs up the plateau rule, which cannot see a correlation
+// time of a few data sets in 50 of them. One implementation for MD, DSMC and pooled
 // replicas; docs/measurements.md explains the choices.
 #pragma once
 #include <cstddef>
@@ -24,7 +26,10 @@ struct Blocking {
   // independent data sets have tau_int = 1/2 (se^2 = 2 tau_int std^2 / n).
   double tau_int = 0.5;
   int level = 0;                  // chosen level: blocks of 2^level data sets
-  bool correlated = false;        // the chosen level is above 0: the naive error is too small
+  // Lag-1 autocorrelation of the data sets, bias-corrected (Kendall); where it is significant
+  // the AR(1) correlation time it implies can raise se above the plateau's (blocking.cpp).
+  double lag1 = 0;
+  bool correlated = false;        // chosen level above 0, or lag1 significant: naive se too small
   bool converged = true;          // a plateau was reached before the blocks ran out
   std::vector<double> se_levels;  // the standard error at every level (blocks >= kMinBlocks)
 };
@@ -38,7 +43,7 @@ Blocking blocking(const std::vector<double>& x);
 // A number for summary.json: NaN and infinities, which JSON cannot hold, become null.
 nlohmann::json finite_or_null(double x);
 
-// {"mean", "std", "se", "se_err", "tau_int", "correlated", "converged"}; NaN -> null.
+// {"mean", "std", "se", "se_err", "tau_int", "lag1", "correlated", "converged"}; NaN -> null.
 nlohmann::json blocking_json(const Blocking& b);
 
 // One warning line for `name` when an entry written by blocking_json is correlated or not

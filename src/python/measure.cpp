@@ -93,6 +93,7 @@ py::dict blocking(const Array& x) {
                     {"se_err", py::cast(b.se_err)},
                     {"se_naive", py::cast(b.se_naive)},
                     {"tau_int", py::cast(b.tau_int)},
+                    {"lag1", py::cast(b.lag1)},
                     {"level", py::cast(b.level)},
                     {"correlated", py::cast(b.correlated)},
                     {"converged", py::cast(b.converged)},

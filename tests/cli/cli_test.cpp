@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "io/build_info.hpp"
 #include "io/config.hpp"
 
 #include "cli/cli_fixture.hpp"
@@ -132,7 +133,11 @@ TEST_F(Cli, SetDoesNotSwallowThePositionalConfig) {
 TEST_F(Cli, HelpAndVersion) {
   const Result v = run({"--version"});
   EXPECT_EQ(v.code, 0);
-  EXPECT_EQ(v.out, std::string("grangas ") + GRANGAS_VERSION + "\n");
+  // The version of CMakeLists.txt, with the build's commit, compiler and type (io/build_info).
+  const grangas::BuildInfo& b = grangas::build_info();
+  EXPECT_STREQ(b.version, GRANGAS_PROJECT_VERSION);
+  EXPECT_EQ(v.out, std::string("grangas ") + GRANGAS_PROJECT_VERSION + " (commit " + b.commit +
+                       ", " + b.compiler + ", " + b.build_type + ")\n");
   const Result h = run({"--help"});
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.out.find("run"), std::string::npos);

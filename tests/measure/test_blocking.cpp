@@ -48,6 +48,46 @@ TEST(Blocking, IndependentDataSetsAreNotCorrelated) {
   EXPECT_DOUBLE_EQ(b.tau_int, 0.5);
 }
 
+// Variance of the mean of n values of the AR(1) series above, exact at finite n.
+double ar1_var_of_mean(double phi, std::size_t n) {
+  const double m = double(n), g = (1 + phi) / (1 - phi);
+  return (g - 2 * phi * (1 - std::pow(phi, m)) / (m * (1 - phi) * (1 - phi))) / m;
+}
+
+// The paper's M = 50 data sets with tau_int = 2 (phi = 0.6): too few blocks for the plateau
+// rule (alone it reports tau_int ~ 0.55, se low by half); the lag-1 check must flag nearly
+// every series and give the right se on average. Over 400 series the rms se is known to ~1.5 %
+// (its square scatters by ~55 % per series); the AR(1) estimate itself is ~5 % high at this n.
+TEST(Blocking, FiftyCorrelatedDataSetsAreFlaggedWithTheRightError) {
+  const double phi = 0.6;
+  const std::size_t n = 50, reps = 400;
+  double se2 = 0;
+  int flagged = 0;
+  for (std::size_t k = 0; k < reps; ++k) {
+    const Blocking b = blocking(ar1(phi, n, 100 + k));
+    se2 += b.se * b.se;
+    flagged += b.correlated;
+    EXPECT_GE(b.se, b.se_naive);
+  }
+  EXPECT_GT(flagged, int(0.9 * reps));
+  EXPECT_NEAR(std::sqrt(se2 / reps / ar1_var_of_mean(phi, n)), 1.0, 0.15);
+}
+
+// Independent data sets: the lag-1 test's false alarms are its one-sided 2.3 % (2/sqrt(n)),
+// plus the plateau rule's few; over 2000 series of 50 the fraction is known to 0.35 %.
+TEST(Blocking, IndependentDataSetsRarelyLookCorrelated) {
+  const std::size_t n = 50, reps = 2000;
+  int flagged = 0;
+  double se2 = 0;
+  for (std::size_t k = 0; k < reps; ++k) {
+    const Blocking b = blocking(ar1(0.0, n, 5000 + k));
+    flagged += b.correlated;
+    se2 += b.se * b.se;
+  }
+  EXPECT_LT(double(flagged) / reps, 0.045);
+  EXPECT_NEAR(std::sqrt(se2 / reps * n), 1.0, 0.05);
+}
+
 // tau_int ~ 100 data sets but only 64 of them: no plateau can be seen.
 TEST(Blocking, TooShortForItsCorrelationIsNotConverged) {
   const Blocking b = blocking(ar1(0.99, 64, 7));

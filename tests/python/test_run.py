@@ -47,8 +47,12 @@ def test_summaries_name_the_build(exe, tiny, tmp_path):
     assert info["version"] == grangas.__version__
     assert info["commit"] in cli(exe, "--version").stdout
     src = pathlib.Path(__file__).resolve().parents[2]
-    head = subprocess.run(["git", "-C", src, "rev-parse", "HEAD"], capture_output=True, text=True)
-    if head.returncode == 0:  # a git checkout: the commit the binary was built from
+    try:
+        head = subprocess.run(["git", "-C", src, "rev-parse", "HEAD"], capture_output=True,
+                              text=True)
+    except FileNotFoundError:  # no git on this machine: the build could not ask either
+        head = None
+    if head is not None and head.returncode == 0:  # a checkout: the commit it was built from
         short = info["commit"].removesuffix("-dirty").rsplit("-g", 1)[-1]
         assert len(short) >= 7 and head.stdout.startswith(short)
     else:
