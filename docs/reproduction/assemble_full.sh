@@ -20,14 +20,25 @@ case $what in
     nice -n 19 "$exe" reproduce --full --no-figures -o "$out" "$@"
     ;;
   tables)
+    # Run directories: each argument that holds a summary.json, or the ones just below it
+    # (the output root of `run`).
+    dirs=()
+    for d in "$@"; do
+      if [ -f "$d/summary.json" ]; then dirs+=("$d"); continue; fi
+      found=0
+      for s in "$d"/*/summary.json; do [ -f "$s" ] && dirs+=("$(dirname "$s")") && found=1; done
+      [ $found = 1 ] || { echo "$0: no run directory in $d" >&2; exit 2; }
+    done
+    tmp=$(mktemp -d)
+    trap 'rm -rf "$tmp"' EXIT
     p="$py -m grangas_plots reproduction"
-    $p collect $here/full_table.csv "$@" --out $here/full_table.csv
+    $p collect $here/full_table.csv "${dirs[@]}" --out $here/full_table.csv
     dens="$here/density_scan/scan_e0.5.csv $here/density_scan/scan_e0.1.csv $here/density_scan/dsmc.csv"
     $p table --paper-set $here/full_table.csv --density $dens --out $here/table_full.md
     # The run table quoted in README.md (checked verbatim by python.test_reproduction_table).
     old=$($py -c "import json; print(' '.join(json.load(open('$here/table_sources.json'))['runs'].get('old_start', [])))")
-    $p runs $here/full_table.csv --old-start $old --out /tmp/grangas_runs.md
-    $py - "$here/README.md" /tmp/grangas_runs.md <<'PY'
+    $p runs $here/full_table.csv --old-start $old --out "$tmp/runs.md"
+    $py - "$here/README.md" "$tmp/runs.md" <<'PY'
 import sys
 readme, runs = sys.argv[1], open(sys.argv[2]).read()
 t = open(readme).read()
@@ -35,16 +46,19 @@ a = t.index("| e | ν | N | a2 | a4 |")
 b = t.index("\n\n", t.index("| DSMC: e", a)) + 1
 open(readme, "w").write(t[:a] + runs + t[b:])
 PY
-    at5=(); for d in "$@"; do case $(basename "$d") in e*_5nu0) at5+=("$d") ;; esac; done
+    at5=()
+    for d in "${dirs[@]}"; do case $(basename "$d") in e*_5nu0) at5+=("$d") ;; esac; done
     if [ ${#at5[@]} -gt 0 ]; then
       $p transient "${at5[@]}" --skip 25 --out $here/transient_5nu0.md
       $p modes "${at5[@]}" --out $here/modes_5nu0.md
     fi
+    # The figures from links to every run directory, drawn aside and then put in place, so
+    # that a failure leaves the committed ones alone.
+    mkdir "$tmp/runs"
+    for d in "${dirs[@]}"; do ln -s "$(cd "$d" && pwd)" "$tmp/runs/$(basename "$d")"; done
+    "$exe" figures "$tmp/runs" --out "$tmp/figures" --format png --no-report
     rm -rf $here/full_figures
-    tmp=$(mktemp -d)
-    for d in "$@"; do ln -s "$(cd "$d" && pwd)" "$tmp/$(basename "$d")"; done
-    "$exe" figures "$tmp" --out $here/full_figures --format png --no-report
-    rm -rf "$tmp"
+    mv "$tmp/figures" $here/full_figures
     ;;
   *)
     echo "usage: $0 run GRANGAS_EXE OUT [-j K] | tables GRANGAS_EXE RUN_DIR..." >&2

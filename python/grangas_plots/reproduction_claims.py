@@ -162,15 +162,17 @@ def alpha_range(rows):
 
     def inside(a, e):
         return 0.2 - 2 * e <= a <= 0.3 + 2 * e
-    # Still building up? alpha of the second half of the data sets against the first; a run
-    # whose table row has no halves counts with its summary alpha, steadiness unknown.
-    late, drifting, with_halves = [], 0, []
+    # Still building up? alpha of the second half of the data sets against the first. A run
+    # whose table row has no halves (or no finite errors) counts with its summary alpha, its
+    # steadiness unknown; such runs, like drifting ones, can neither confirm nor contradict.
+    late, drifting, unknown, with_halves = [], 0, [], []
     for r, (a, e) in zip(runs, vals):
         a1, a2 = r.num("correlation.alpha_first_half"), r.num("correlation.alpha_second_half")
-        if not (math.isfinite(a1) and math.isfinite(a2)):
-            late.append((r, a, e, None))
-            continue
         e1, e2 = r.num("correlation.alpha_first_half_se"), r.num("correlation.alpha_second_half_se")
+        if not all(math.isfinite(v) for v in (a1, a2, e1, e2)):
+            late.append((r, a, e, None))
+            unknown.append(r)
+            continue
         drift = abs(a1 - a2) > 2 * math.hypot(e1, e2)
         drifting += drift
         late.append((r, a2, e2, drift))
@@ -179,14 +181,21 @@ def alpha_range(rows):
         text += (f"; over the second half of the data sets {min(with_halves):.3g} to "
                  f"{max(with_halves):.3g} ({len(with_halves)} runs with per-set data), changed "
                  f"from the first half by more than 2σ in {drifting} (jackknife errors)")
-    if all(inside(a, e) for _, a, e, _ in late):
-        return line(s, src, "0.2–0.3", text, "agrees")
-    # Outside the band: a run that was steady contradicts the claim; one still drifting cannot.
-    steady_out = [(r, a, e) for r, a, e, d in late if d is False and not inside(a, e)]
-    if steady_out:
+    if unknown and with_halves:
+        text += f"; steadiness unknown (no per-set data) for {len(unknown)}: " + ", ".join(
+            f"e = {r.e:g}, {round(r.nu / NU0):d}ν₀" for r in unknown)
+    steady = [(r, a, e) for r, a, e, d in late if d is False]
+    steady_out = [(r, a, e) for r, a, e in steady if not inside(a, e)]
+    if steady_out:  # a run that was steady and lies outside the band contradicts the claim
         text += "; steady and outside: " + ", ".join(
             f"e = {r.e:g}, {round(r.nu / NU0):d}ν₀: {fmt(a, e)}" for r, a, e in steady_out)
-    return line(s, src, "0.2–0.3", text, "disagrees" if steady_out else "not resolved")
+        return line(s, src, "0.2–0.3", text, "disagrees")
+    if not with_halves:  # a table without per-set data: the summary alphas as they are
+        return line(s, src, "0.2–0.3", text,
+                    "agrees" if all(inside(a, e) for a, e in vals) else "disagrees")
+    # Every steady run inside: agrees only if no run was drifting or of unknown steadiness.
+    return line(s, src, "0.2–0.3", text,
+                "agrees" if len(steady) == len(runs) else "not resolved")
 
 
 def contact_values(rows):

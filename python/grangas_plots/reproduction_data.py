@@ -45,22 +45,28 @@ def _run_dirs(root, depth=3):
 
 
 def alpha_jackknife(r, sets, window):
-    """(alpha, its delete-one jackknife standard error) of the mean over data sets of the
-    curves `sets` (M x shells), fitted as the summary is (reproduction_transient.power_law,
-    weighted by std / sqrt(M) per shell). The fit's own error assumes independent shells,
-    which neighbouring shells are not; the jackknife over the (independent) data sets does
-    not. In the full-scale runs the two come out within a factor ~1.5 of each other, while
-    chi2/dof is 10-100: the curve is not a pure power law over the window, a systematic that
-    neither error contains."""
+    """(alpha, its standard error) of the mean over data sets of the curves `sets`
+    (M x shells), fitted as the summary is (reproduction_transient.power_law, weighted by
+    std / sqrt(M) per shell). The fit's own error assumes independent shells, which
+    neighbouring shells are not; the delete-one jackknife over data sets does not. Data sets
+    can be correlated through the slow shear modes: the jackknife error is then multiplied by
+    sqrt(2 tau_int), tau_int from the blocking analysis of each set's mean over the window
+    (alpha of the mean curve is, to first order, linear in it). In the full-scale runs' halves
+    tau_int came out 0.5, uncorrelated. chi2/dof is 10-100 there: the curve is not a pure
+    power law over the window, a systematic that neither error contains."""
+    from grangas import measure
     from grangas_plots.reproduction_transient import power_law
 
     def alpha(c):
         se = np.std(c, axis=0, ddof=1) / math.sqrt(len(c))
         return power_law(r, np.mean(c, axis=0), se, *window)[0]
-    sets = np.asarray(sets, float)
+    sets, r = np.asarray(sets, float), np.asarray(r, float)
     n = len(sets)
     jack = np.array([alpha(np.delete(sets, i, axis=0)) for i in range(n)])
-    return alpha(sets), float(math.sqrt((n - 1) / n * np.sum((jack - jack.mean()) ** 2)))
+    inside = (r >= window[0]) & (r <= window[1])
+    tau = max(0.5, measure.blocking(sets[:, inside].mean(axis=1))["tau_int"])
+    se = math.sqrt((n - 1) / n * np.sum((jack - jack.mean()) ** 2) * 2 * tau)
+    return alpha(sets), float(se)
 
 
 def _alpha_halves(run):

@@ -33,8 +33,9 @@ def test_tables_step_regenerates_everything_from_the_runs(exe, tmp_path):
         os.pathsep) if d)
     env = dict(os.environ, PYTHON=sys.executable, PYTHONPATH=path)
     exe = os.path.abspath(exe)
+    # The output root of `run`, as `reproduce --full` leaves it: the script finds the runs.
     p = subprocess.run(["bash", str(repo / "docs/reproduction/assemble_full.sh"), "tables", exe,
-                        str(runs / "e0.5_5nu0"), str(runs / "dsmc_e0.5_5nu0")],
+                        str(runs)],
                        cwd=repo, env=env, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     here = repo / "docs" / "reproduction"
@@ -60,3 +61,10 @@ def test_tables_step_regenerates_everything_from_the_runs(exe, tmp_path):
     assert "| e0.5_5nu0 |" in (here / "transient_5nu0.md").read_text()
     assert "e0.5_5nu0" in (here / "modes_5nu0.md").read_text()
     assert list((here / "full_figures").glob("*.png"))
+    # Nothing that is not a run directory: one clear line, exit 2, nothing touched.
+    before = (here / "full_table.csv").read_text()
+    p = subprocess.run(["bash", str(repo / "docs/reproduction/assemble_full.sh"), "tables", exe,
+                        str(tmp_path / "nothing")], cwd=repo, env=env, capture_output=True,
+                       text=True)
+    assert p.returncode == 2 and "no run directory" in p.stderr
+    assert (here / "full_table.csv").read_text() == before

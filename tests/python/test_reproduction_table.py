@@ -188,7 +188,14 @@ def test_alpha_verdict_weighs_whether_alpha_was_still_drifting():
     # A steady run above the band (0.38 in both halves) contradicts the claim, and is named.
     ln = alpha_range(falling + [run(0.9, 0.38, 0.38)])
     assert ln["verdict"] == "disagrees" and "steady and outside: e = 0.9, 5ν₀" in ln["grangas"]
-    # Every second half inside 0.2-0.3 (within 2 se): agrees, drifting or not.
-    assert alpha_range([run(0.1, 0.5, 0.31), run(0.9, 0.25, 0.25)])["verdict"] == "agrees"
+    # Every run steady and inside 0.2-0.3 (within 2 se): agrees; one still drifting, even into
+    # the band, leaves it open; so does a run without per-set data.
+    assert alpha_range([run(0.1, 0.26, 0.25), run(0.9, 0.25, 0.25)])["verdict"] == "agrees"
+    assert alpha_range([run(0.1, 0.5, 0.31), run(0.9, 0.25, 0.25)])["verdict"] == "not resolved"
+    bare = run(0.3, 0.25, 0.25)
+    for k in ("correlation.alpha_first_half_se", "correlation.alpha_second_half_se"):
+        bare[k] = "nan"
+    ln = alpha_range([run(0.9, 0.25, 0.25), bare])
+    assert ln["verdict"] == "not resolved" and "steadiness unknown" in ln["grangas"]
     # Drift within 2 sigma is no drift: 0.40 vs 0.38 with se 0.01 each (1.4 sigma).
     assert alpha_range([run(0.9, 0.40, 0.38)])["verdict"] == "disagrees"
