@@ -146,6 +146,9 @@ def tail_exponent(rows):
     return out
 
 
+POWER = 0.05  # the largest error of alpha(second half) - alpha(first half) that tests steadiness
+
+
 def alpha_range(rows):
     s, src = "long-range ⟨v∥v∥⟩ ∝ r^−(1+α), 0.2 < α < 0.3", "Sec. IV B 1, Figs. 10, 11"
     # An elastic gas has no long-range correlations at equilibrium: its fitted alpha means nothing.
@@ -163,9 +166,11 @@ def alpha_range(rows):
     def inside(a, e):
         return 0.2 - 2 * e <= a <= 0.3 + 2 * e
     # Still building up? alpha of the second half of the data sets against the first. A run
-    # whose table row has no halves (or no finite errors) counts with its summary alpha, its
-    # steadiness unknown; such runs, like drifting ones, can neither confirm nor contradict.
-    late, drifting, unknown, with_halves = [], 0, [], []
+    # whose table row has no halves (or no finite errors), or that shows no drift but whose
+    # halves are too uncertain to show a change of the band's width at 2 sigma (POWER), counts
+    # with its steadiness unknown; such runs, like drifting ones, can neither confirm nor
+    # contradict.
+    late, drifting, unknown, with_halves, tested, falling = [], 0, [], [], 0, 0
     for r, (a, e) in zip(runs, vals):
         a1, a2 = r.num("correlation.alpha_first_half"), r.num("correlation.alpha_second_half")
         e1, e2 = r.num("correlation.alpha_first_half_se"), r.num("correlation.alpha_second_half_se")
@@ -173,7 +178,14 @@ def alpha_range(rows):
             late.append((r, a, e, None))
             unknown.append(r)
             continue
-        drift = abs(a1 - a2) > 2 * math.hypot(e1, e2)
+        tested += 1
+        falling += a2 < a1
+        sd = math.hypot(e1, e2)
+        drift = abs(a1 - a2) > 2 * sd
+        if not drift and sd > POWER:  # no drift seen, but too uncertain to exclude one
+            late.append((r, a2, e2, None))
+            unknown.append(r)
+            continue
         drifting += drift
         late.append((r, a2, e2, drift))
         with_halves.append(a2)
@@ -181,8 +193,11 @@ def alpha_range(rows):
         text += (f"; over the second half of the data sets {min(with_halves):.3g} to "
                  f"{max(with_halves):.3g} ({len(with_halves)} runs with per-set data), changed "
                  f"from the first half by more than 2σ in {drifting} (jackknife errors)")
-    if unknown and with_halves:
-        text += f"; steadiness unknown (no per-set data) for {len(unknown)}: " + ", ".join(
+    if tested:  # one run's halves may not tell, the signs over all runs can (a sign test)
+        text += f"; α fell from the first half to the second in {falling} of {tested} runs"
+    if unknown and tested:
+        text += f"; steadiness unknown (no per-set data, or halves known to > ±{POWER:g}) for " \
+            f"{len(unknown)}: " + ", ".join(
             f"e = {r.e:g}, {round(r.nu / NU0):d}ν₀" for r in unknown)
     steady = [(r, a, e) for r, a, e, d in late if d is False]
     steady_out = [(r, a, e) for r, a, e in steady if not inside(a, e)]
@@ -190,7 +205,7 @@ def alpha_range(rows):
         text += "; steady and outside: " + ", ".join(
             f"e = {r.e:g}, {round(r.nu / NU0):d}ν₀: {fmt(a, e)}" for r, a, e in steady_out)
         return line(s, src, "0.2–0.3", text, "disagrees")
-    if not with_halves:  # a table without per-set data: the summary alphas as they are
+    if not tested:  # a table without per-set data: the summary alphas as they are
         return line(s, src, "0.2–0.3", text,
                     "agrees" if all(inside(a, e) for a, e in vals) else "disagrees")
     # Every steady run inside: agrees only if no run was drifting or of unknown steadiness.

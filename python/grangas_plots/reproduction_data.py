@@ -50,8 +50,8 @@ def alpha_jackknife(r, sets, window):
     std / sqrt(M) per shell). The fit's own error assumes independent shells, which
     neighbouring shells are not; the delete-one jackknife over data sets does not. Data sets
     can be correlated through the slow shear modes: the jackknife error is then multiplied by
-    sqrt(2 tau_int), tau_int from the blocking analysis of each set's mean over the window
-    (alpha of the mean curve is, to first order, linear in it). In the full-scale runs' halves
+    sqrt(2 tau_int), tau_int from the blocking analysis of alpha fitted to each set alone,
+    detrended. In the full-scale runs' halves
     tau_int came out 0.5, uncorrelated. chi2/dof is 10-100 there: the curve is not a pure
     power law over the window, a systematic that neither error contains."""
     from grangas import measure
@@ -63,8 +63,17 @@ def alpha_jackknife(r, sets, window):
     sets, r = np.asarray(sets, float), np.asarray(r, float)
     n = len(sets)
     jack = np.array([alpha(np.delete(sets, i, axis=0)) for i in range(n)])
-    inside = (r >= window[0]) & (r <= window[1])
-    tau = max(0.5, measure.blocking(sets[:, inside].mean(axis=1))["tau_int"])
+    # tau_int of alpha fitted to each data set alone (weights: the spread of each shell over
+    # the sets), with its linear trend removed: a drift (what the halves are compared for)
+    # would otherwise pass for correlation and hide itself in the error.
+    spread = np.std(sets, axis=0, ddof=1)
+    y = np.array([power_law(r, c, spread, *window)[0] for c in sets])
+    k = np.arange(n, dtype=float)
+    ok = np.isfinite(y)
+    tau = 0.5
+    if ok.sum() >= 8:
+        y = y[ok] - np.polyval(np.polyfit(k[ok], y[ok], 1), k[ok])
+        tau = max(0.5, measure.blocking(y)["tau_int"])
     se = math.sqrt((n - 1) / n * np.sum((jack - jack.mean()) ** 2) * 2 * tau)
     return alpha(sets), float(se)
 

@@ -184,7 +184,9 @@ def test_alpha_verdict_weighs_whether_alpha_was_still_drifting():
                     "correlation.alpha_second_half_se": str(se)})
     # Above the band but still falling (0.6 -> 0.4, 14 sigma): the runs cannot tell.
     falling = [run(0.1, 0.6, 0.4), run(0.5, 0.55, 0.38)]
-    assert alpha_range(falling)["verdict"] == "not resolved"
+    ln = alpha_range(falling)
+    assert ln["verdict"] == "not resolved" and "fell from the first half to the second in 2 of 2" \
+        in ln["grangas"]
     # A steady run above the band (0.38 in both halves) contradicts the claim, and is named.
     ln = alpha_range(falling + [run(0.9, 0.38, 0.38)])
     assert ln["verdict"] == "disagrees" and "steady and outside: e = 0.9, 5ν₀" in ln["grangas"]
@@ -197,5 +199,10 @@ def test_alpha_verdict_weighs_whether_alpha_was_still_drifting():
         bare[k] = "nan"
     ln = alpha_range([run(0.9, 0.25, 0.25), bare])
     assert ln["verdict"] == "not resolved" and "steadiness unknown" in ln["grangas"]
+    # Halves known to ±0.04 each (0.057 on their difference): no power to call the run steady,
+    # so its alpha outside the band does not make the claim "disagree".
+    ln = alpha_range([run(0.9, 0.40, 0.40, se=0.04)])
+    assert ln["verdict"] == "not resolved" and "steadiness unknown" in ln["grangas"]
+    assert alpha_range([run(0.9, 0.40, 0.40, se=0.03)])["verdict"] == "disagrees"
     # Drift within 2 sigma is no drift: 0.40 vs 0.38 with se 0.01 each (1.4 sigma).
     assert alpha_range([run(0.9, 0.40, 0.38)])["verdict"] == "disagrees"

@@ -69,3 +69,26 @@ def test_alpha_jackknife_error_is_the_spread_of_alpha_over_replicas():
     spread = np.std(alphas, ddof=1)
     assert np.mean(alphas) == pytest.approx(0.4, abs=3 * spread / math.sqrt(300) + 1e-3)
     assert np.mean(ses) == pytest.approx(spread, rel=0.10)
+
+
+def test_alpha_jackknife_error_follows_correlated_data_sets():
+    # The same curves with noise correlated from set to set (AR(1), phi = 0.8, tau_int = 4.5
+    # sets) over 50 sets: the delete-one jackknife alone would be ~3 times too small; with
+    # the sqrt(2 tau_int) of the per-set alphas the rms error must match the spread of alpha
+    # over 100 replicas (known to ~7 %; the lag-1 estimate of tau scatters by ~40 % per run).
+    from grangas_plots.reproduction_data import alpha_jackknife
+    rng = np.random.default_rng(9)
+    r = np.arange(1.0, 30.0, 0.5)
+    y = 0.2 * r ** -1.4
+    alphas, ses = [], []
+    for _ in range(100):
+        e = rng.standard_normal((50, len(r)))
+        x = np.empty_like(e)
+        x[0] = e[0]
+        for t in range(1, 50):
+            x[t] = 0.8 * x[t - 1] + 0.6 * e[t]
+        a, se = alpha_jackknife(r, y * (1 + 0.04 * x), (2.0, 20.0))
+        alphas.append(a)
+        ses.append(se)
+    ratio = math.sqrt(np.mean(np.square(ses))) / np.std(alphas, ddof=1)
+    assert 0.75 < ratio < 1.3
