@@ -46,20 +46,18 @@ def _run_dirs(root, depth=3):
 
 def alpha_jackknife(r, sets, window):
     """(alpha, its standard error) of the mean over data sets of the curves `sets`
-    (M x shells), fitted as the summary is (reproduction_transient.power_law, weighted by
-    std / sqrt(M) per shell). The fit's own error assumes independent shells, which
-    neighbouring shells are not; the delete-one jackknife over data sets does not. Data sets
-    can be correlated through the slow shear modes: the jackknife error is then multiplied by
-    sqrt(2 tau_int), tau_int from the blocking analysis of alpha fitted to each set alone,
-    detrended. In the full-scale runs' halves
-    tau_int came out 0.5, uncorrelated. chi2/dof is 10-100 there: the curve is not a pure
-    power law over the window, a systematic that neither error contains."""
+    (M x shells), fitted as the summary is (reproduction_transient.alpha_of_sets). The fit's
+    own error assumes independent shells and data sets; the delete-one jackknife over data sets
+    does not assume independent shells. Data sets are correlated through the slow shear modes,
+    so the jackknife error is multiplied by sqrt(2 tau_int), tau_int from the blocking analysis
+    of alpha fitted to each set alone, detrended (4-8 sets in the full-scale runs). chi2/dof is
+    10-100 there: the curve is not a pure power law over the window, a systematic that neither
+    error contains."""
     from grangas import measure
-    from grangas_plots.reproduction_transient import power_law
+    from grangas_plots.reproduction_transient import alpha_of_sets, power_law
 
     def alpha(c):
-        se = np.std(c, axis=0, ddof=1) / math.sqrt(len(c))
-        return power_law(r, np.mean(c, axis=0), se, *window)[0]
+        return alpha_of_sets(r, c, window)[0]
     sets, r = np.asarray(sets, float), np.asarray(r, float)
     n = len(sets)
     jack = np.array([alpha(np.delete(sets, i, axis=0)) for i in range(n)])

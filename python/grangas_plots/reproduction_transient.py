@@ -50,12 +50,17 @@ def _mean_se(x):
     return b["mean"], b["se"]
 
 
+def alpha_of_sets(r, sets, window):
+    """(alpha, error, chi2/dof) of the mean over data sets of the curves `sets` (M x shells),
+    weighted by the std / sqrt(M) of each shell, as the summary's fit."""
+    se = np.std(sets, axis=0, ddof=1) / math.sqrt(len(sets))
+    return power_law(r, np.mean(sets, axis=0), se, *window)
+
+
 def _alpha(d, a, b):
     if "par" not in d:
         return math.nan, math.nan, math.nan
-    c = d["par"][a:b]
-    se = np.std(c, axis=0, ddof=1) / math.sqrt(len(c))
-    return power_law(d["r"], np.mean(c, axis=0), se, *d["window"])
+    return alpha_of_sets(d["r"], d["par"][a:b], d["window"])
 
 
 def stats(d, a, b):

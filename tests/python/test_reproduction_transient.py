@@ -51,44 +51,42 @@ def test_all_data_sets_give_the_summary(tmp_path):
     assert out.read_text() == text
 
 
-def test_alpha_jackknife_error_is_the_spread_of_alpha_over_replicas():
-    # Curves b r^-(1+alpha) with independent noise of 4 % per shell and data set: the jackknife
-    # standard error of one replica's alpha (20 data sets) must be the spread of alpha over 300
-    # replicas. The std over 300 is known to ~4 %; one jackknife se scatters by ~1/sqrt(2 * 19),
-    # so their mean over 300 is known to ~1 %: a 10 % band is over 2 sigma of both.
+def _jackknife_replicas(phi, sets, reps, seed, step=0.25):
+    """alpha and its jackknife error over `reps` replicas of `sets` curves 0.2 r^-1.4 with 4 %
+    noise per shell, AR(1)-correlated from set to set with coefficient phi."""
     from grangas_plots.reproduction_data import alpha_jackknife
-    rng = np.random.default_rng(5)
-    r = np.arange(1.0, 30.0, 0.25)
+    rng = np.random.default_rng(seed)
+    r = np.arange(1.0, 30.0, step)
     y = 0.2 * r ** -1.4
     alphas, ses = [], []
-    for _ in range(300):
-        sets = y * (1 + 0.04 * rng.standard_normal((20, len(r))))
-        a, se = alpha_jackknife(r, sets, (2.0, 20.0))
+    for _ in range(reps):
+        e = rng.standard_normal((sets, len(r)))
+        x = np.empty_like(e)
+        x[0] = e[0]
+        for t in range(1, sets):
+            x[t] = phi * x[t - 1] + math.sqrt(1 - phi * phi) * e[t]
+        a, se = alpha_jackknife(r, y * (1 + 0.04 * x), (2.0, 20.0))
         alphas.append(a)
         ses.append(se)
+    return np.array(alphas), np.array(ses)
+
+
+def test_alpha_jackknife_error_is_the_spread_of_alpha_over_replicas():
+    # Independent sets: the jackknife standard error of one replica's alpha (20 data sets) must
+    # be the spread of alpha over 300 replicas. The std over 300 is known to ~4 %; one jackknife
+    # se scatters by ~1/sqrt(2 * 19), so their mean over 300 is known to ~1 %: a 10 % band is
+    # over 2 sigma of both.
+    alphas, ses = _jackknife_replicas(0.0, 20, 300, 5)
     spread = np.std(alphas, ddof=1)
     assert np.mean(alphas) == pytest.approx(0.4, abs=3 * spread / math.sqrt(300) + 1e-3)
     assert np.mean(ses) == pytest.approx(spread, rel=0.10)
 
 
 def test_alpha_jackknife_error_follows_correlated_data_sets():
-    # The same curves with noise correlated from set to set (AR(1), phi = 0.8, tau_int = 4.5
-    # sets) over 50 sets: the delete-one jackknife alone would be ~3 times too small; with
-    # the sqrt(2 tau_int) of the per-set alphas the rms error must match the spread of alpha
-    # over 100 replicas (known to ~7 %; the lag-1 estimate of tau scatters by ~40 % per run).
-    from grangas_plots.reproduction_data import alpha_jackknife
-    rng = np.random.default_rng(9)
-    r = np.arange(1.0, 30.0, 0.5)
-    y = 0.2 * r ** -1.4
-    alphas, ses = [], []
-    for _ in range(100):
-        e = rng.standard_normal((50, len(r)))
-        x = np.empty_like(e)
-        x[0] = e[0]
-        for t in range(1, 50):
-            x[t] = 0.8 * x[t - 1] + 0.6 * e[t]
-        a, se = alpha_jackknife(r, y * (1 + 0.04 * x), (2.0, 20.0))
-        alphas.append(a)
-        ses.append(se)
+    # Noise correlated from set to set (phi = 0.8, tau_int = 4.5 sets) over 50 sets: the
+    # delete-one jackknife alone would be ~3 times too small; with the sqrt(2 tau_int) of the
+    # per-set alphas the rms error must match the spread of alpha over 100 replicas (known to
+    # ~7 %; the lag-1 estimate of tau scatters by ~40 % per run).
+    alphas, ses = _jackknife_replicas(0.8, 50, 100, 9, step=0.5)
     ratio = math.sqrt(np.mean(np.square(ses))) / np.std(alphas, ddof=1)
     assert 0.75 < ratio < 1.3
