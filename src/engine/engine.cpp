@@ -320,6 +320,7 @@ void Engine::release_scratch() {
   std::vector<Vec3>().swap(kick_xi_);
   std::vector<uint32_t>().swap(cell_start_);
   std::vector<std::vector<uint32_t>>().swap(chunk_order_);
+  batch_.release();
   if (forcing_) forcing_->release_scratch();
 }
 
@@ -329,7 +330,8 @@ size_t Engine::bytes() const {
   return part_.capacity() * sizeof(Particle) + id_.capacity() * 4 + ev_.capacity() * sizeof(Event) +
          index_of_id_.capacity() * 4 + grid_.bytes() + tree_.bytes() +
          (kick_slots_.capacity() + kick_ids_.capacity() + cell_start_.capacity()) * 4 +
-         kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0) + chunk_bytes;
+         kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0) + chunk_bytes +
+         batch_.bytes();
 }
 
 }  // namespace grangas

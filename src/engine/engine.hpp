@@ -25,6 +25,7 @@
 #include "core/snapshot.hpp"
 #include "core/vec3.hpp"
 #include "core/worker_pool.hpp"
+#include "engine/batch_copy.hpp"
 #include "engine/cell_grid.hpp"
 #include "engine/event_tree.hpp"
 #include "engine/huge_alloc.hpp"
@@ -134,8 +135,8 @@ class Engine {
   // Smallest pair distance over all pairs, O(N^2): the overlap check of the tests.
   double min_pair_distance_all_pairs() const;
   size_t bytes() const;
-  // Frees the scratch arrays of the kicks and the batch re-prediction (~30 bytes per particle
-  // with global kicks: pair slots, xi, flattened order, cell starts); the next kick or rebuild
+  // Frees the scratch arrays of the kicks and the batch re-prediction (~80 bytes per particle
+  // with global kicks: pair slots, xi, flattened order and its copy of r and v, cell starts); the next kick or rebuild
   // makes them again. For callers that need the memory between two advance_to() calls (the
   // run's correlation pass). Changes no result: scratch is no state.
   void release_scratch();
@@ -196,6 +197,7 @@ class Engine {
   std::vector<Vec3> kick_xi_;         // global_kick(): xi of each pair
   std::vector<uint32_t> cell_start_;  // rebuild(): first index into its order of each cell
   std::vector<std::vector<uint32_t>> chunk_order_;   // rebuild(): flattened order of chunks > 0
+  BatchCopy batch_;                                  // rebuild(): r, v in flattened order
   std::unique_ptr<WorkerPool> pool_;                 // threads of the batch work
   void (Engine::*offer_layer_)(uint32_t) = nullptr;  // the kernel of rebuild() (select_kernels)
   EngineStats stats_;

@@ -12,6 +12,12 @@ namespace {
 using v4d = double __attribute__((vector_size(32)));
 using v4l = long long __attribute__((vector_size(32)));
 
+// Four doubles from p (unaligned) into v (an out-parameter: a vector return value would
+// change the ABI between the AVX2 and baseline instances).
+[[gnu::always_inline]] inline void load4(v4d& v, const double* p) {
+  __builtin_memcpy(&v, p, sizeof v);
+}
+
 // The least (time, partner index) wins. Both the time and the index are functions of the
 // state alone, so the result does not depend on the order in which the pairs are offered:
 // any split of the cells over threads gives the same candidates, bit for bit.
@@ -102,8 +108,7 @@ template <bool kVector>
   const uint32_t* __restrict order = kick_slots_.data();
   const uint32_t* __restrict start = cell_start_.data();
 
-  // i against order[b0, b1), all shifted by `shift`; pair_time gives kNever or a time
-  // before the horizon, so most pairs cost one well-predicted branch.
+  // i against j, shifted by `shift`; pair_time gives kNever or a time before the horizon.
   auto offer = [&](uint32_t i, uint32_t j, const Vec3& shift, double& best, uint32_t& partner)
       __attribute__((always_inline)) {
     const double tc = detail::pair_time(part[i], part[j], shift, t, h);
@@ -119,41 +124,41 @@ template <bool kVector>
       }
     }
   };
-  // Four pairs at a time, the vector part computes only pair_time's pruning test (same IEEE
-  // operations in the same order, no FMA: the same verdict as the scalar test); the few
-  // pairs that pass go through pair_time itself, so the candidates are the scalar loop's bit
-  // for bit whatever the instruction set (SSE2, or AVX2 where the CPU has it: target_clones).
-  auto offer_range = [&](uint32_t i, uint32_t b0, uint32_t b1, const Vec3& shift)
-      __attribute__((always_inline)) {
-    const Particle& a = part[i];
-    double best = ev[i].t_coll;
-    uint32_t partner = ev[i].partner;
-    uint32_t b = b0;
-    if (kVector && b1 - b0 >= 4) {
-      const double ta = t - a.t, ht = h - t;
-      const double ax = a.r.x + ta * a.v.x, ay = a.r.y + ta * a.v.y, az = a.r.z + ta * a.v.z;
-      for (; b + 4 <= b1; b += 4) {
-        const Particle* q[4] = {&part[order[b]], &part[order[b + 1]], &part[order[b + 2]],
-                                &part[order[b + 3]]};
-        const v4d dt = t - v4d{q[0]->t, q[1]->t, q[2]->t, q[3]->t};
-        const v4d vx = {q[0]->v.x, q[1]->v.x, q[2]->v.x, q[3]->v.x};
-        const v4d vy = {q[0]->v.y, q[1]->v.y, q[2]->v.y, q[3]->v.y};
-        const v4d vz = {q[0]->v.z, q[1]->v.z, q[2]->v.z, q[3]->v.z};
-        const v4d dx = ((v4d{q[0]->r.x, q[1]->r.x, q[2]->r.x, q[3]->r.x} + shift.x) + dt * vx) - ax;
-        const v4d dy = ((v4d{q[0]->r.y, q[1]->r.y, q[2]->r.y, q[3]->r.y} + shift.y) + dt * vy) - ay;
-        const v4d dz = ((v4d{q[0]->r.z, q[1]->r.z, q[2]->r.z, q[3]->r.z} + shift.z) + dt * vz) - az;
-        const v4d ux = vx - a.v.x, uy = vy - a.v.y, uz = vz - a.v.z;
+  // The particle at flattened index a (array index i, best candidate so far best/partner)
+  // against flattened indices [b0, b1), all shifted by `shift`. Vector kernels: four
+  // candidates at a time from the flattened copy (contiguous loads, lanes past b1 masked; the
+  // first four are tested even when the range is empty, which costs less than the branch),
+  // computing only pair_time's pruning test with the same IEEE operations in the same order
+  // and no FMA (the state is synchronised, so the drift terms are exact zeros): the same
+  // verdict as the scalar test. The few pairs that pass go through pair_time itself, so the
+  // candidates are the scalar loop's bit for bit.
+  const BatchCopy::Arrays c = batch_.arrays();
+  const double ht = h - t;
+  auto offer_range = [&](uint32_t a, uint32_t i, double& best, uint32_t& partner, uint32_t b0,
+                         uint32_t b1, const Vec3& shift) __attribute__((always_inline)) {
+    if constexpr (kVector) {
+      const double ax = c.x[a], ay = c.y[a], az = c.z[a];
+      const double avx = c.vx[a], avy = c.vy[a], avz = c.vz[a];
+      const v4l lane = {0, 1, 2, 3};
+      uint32_t b = b0;
+      do {
+        v4d xb, yb, zb, vxb, vyb, vzb;
+        load4(xb, c.x + b), load4(yb, c.y + b), load4(zb, c.z + b);
+        load4(vxb, c.vx + b), load4(vyb, c.vy + b), load4(vzb, c.vz + b);
+        const v4d dx = (xb + shift.x) - ax, dy = (yb + shift.y) - ay, dz = (zb + shift.z) - az;
+        const v4d ux = vxb - avx, uy = vyb - avy, uz = vzb - avz;
         const v4d bb = (dx * ux + dy * uy) + dz * uz;
         const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
-        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht);
+        const v4l pass =
+            (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & (lane < (long long)(b1 - b));
         if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0))
           for (int l = 0; l < 4; ++l)
             if (pass[l]) offer(i, order[b + l], shift, best, partner);
-      }
+        b += 4;
+      } while (b < b1);
+    } else {
+      for (uint32_t b = b0; b < b1; ++b) offer(i, order[b], shift, best, partner);
     }
-    for (; b < b1; ++b) offer(i, order[b], shift, best, partner);
-    ev[i].t_coll = best;
-    ev[i].partner = partner;
   };
   const double l = p_.box_length;
   auto wrap = [&](uint32_t c, int d, double& shift) {
@@ -168,38 +173,44 @@ template <bool kVector>
     }
     return uint32_t(x);
   };
+  // One pass over the layer's particles (not its cells: over half of them are empty, and a
+  // branch on that is a coin toss). In cell order, each particle against the rest of its own
+  // cell and the (+1, 0, 0) cell (one contiguous range unless x wraps), then the rows.
   static constexpr int kRows[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
   const Vec3 zero{0, 0, 0};
-  uint32_t lin = cz * m * m;
-  for (uint32_t cy = 0; cy < m; ++cy)
-    for (uint32_t cx = 0; cx < m; ++cx, ++lin) {
-      const uint32_t s0 = start[lin], s1 = start[lin + 1];
-      if (s0 == s1) continue;
-      for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], a + 1, s1, zero);
-      {
-        Vec3 shift = zero;
-        const uint32_t nx = wrap(cx, 1, shift.x);
-        const uint32_t c = lin - cx + nx;
-        for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], start[c], start[c + 1], shift);
-      }
-      const bool x_inner = cx - 1u < m - 2u;
-      for (const auto& row : kRows) {
-        Vec3 shift = zero;
-        const uint32_t ny = wrap(cy, row[0], shift.y), nz = wrap(cz, row[1], shift.z);
-        const uint32_t base = m * (ny + m * nz);
-        if (x_inner) {
-          const uint32_t b0 = start[base + cx - 1], b1 = start[base + cx + 2];
-          if (b0 == b1) continue;
-          for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], b0, b1, shift);
-        } else {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const uint32_t nx = wrap(cx, dx, shift.x);
-            const uint32_t b0 = start[base + nx], b1 = start[base + nx + 1];
-            for (uint32_t a = s0; a < s1; ++a) offer_range(order[a], b0, b1, shift);
-          }
+  const uint32_t layer = cz * m * m;
+  const uint32_t f1 = start[layer + m * m];
+  for (uint32_t a = start[layer]; a < f1; ++a) {
+    const uint32_t i = order[a];
+    const uint32_t cell = c.cell[a];
+    const uint32_t cx = CellGrid::coord(cell, 0), cy = CellGrid::coord(cell, 1);
+    const uint32_t lin = layer + m * cy + cx;
+    double best = ev[i].t_coll;
+    uint32_t partner = ev[i].partner;
+    if (cx + 1 < m) {
+      offer_range(a, i, best, partner, a + 1, start[lin + 2], zero);
+    } else {
+      offer_range(a, i, best, partner, a + 1, start[lin + 1], zero);
+      const Vec3 shift{l, 0, 0};
+      offer_range(a, i, best, partner, start[lin - cx], start[lin - cx + 1], shift);
+    }
+    const bool x_inner = cx - 1u < m - 2u;
+    for (const auto& row : kRows) {
+      Vec3 shift = zero;
+      const uint32_t ny = wrap(cy, row[0], shift.y), nz = wrap(cz, row[1], shift.z);
+      const uint32_t base = m * (ny + m * nz);
+      if (x_inner) {
+        offer_range(a, i, best, partner, start[base + cx - 1], start[base + cx + 2], shift);
+      } else {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const uint32_t nx = wrap(cx, dx, shift.x);
+          offer_range(a, i, best, partner, start[base + nx], start[base + nx + 1], shift);
         }
       }
     }
+    ev[i].t_coll = best;
+    ev[i].partner = partner;
+  }
 }
 
 // The three instances of offer_layer, chosen once per engine (select_kernels()): the vector
@@ -253,12 +264,18 @@ void Engine::rebuild() {
   for (uint32_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
   kick_slots_.resize(n_);
   cell_start_[cells] = n_;
+  batch_.resize(n_);
   pool_->run(chunks, [&](unsigned c) {
+    const uint32_t base = count[c];
     if (c > 0) {
-      const uint32_t base = count[c];
       std::copy_n(chunk_order_[c].data(), count[c + 1] - base, kick_slots_.data() + base);
       for (uint32_t lc = layer0(c) * m * m; lc < layer0(c + 1) * m * m; ++lc)
         cell_start_[lc] += base;
+    }
+    // The vector kernels' copy; drifted to t_now_ (a no-op: the state is synchronised).
+    for (uint32_t k = base; k < count[c + 1]; ++k) {
+      const Particle& a = part_[kick_slots_[k]];
+      batch_.set(k, a.r + (t_now_ - a.t) * a.v, a.v, a.cell);
     }
   });
   pool_->run(chunks, [&](unsigned c) {
