@@ -64,6 +64,8 @@ void Engine::setup() {
   // TC memory: absolute times, kept across advance_to() calls (the engine state carries it).
   last_collision_.assign(p_.tc_time > 0 ? n_ : 0, -EventTree::kNever);
   pool_ = std::make_unique<WorkerPool>(p_.threads);
+  if (forcing_ && forcing_->global() && pool_->size() > 1)
+    ahead_ = std::make_unique<KickAhead>(*forcing_);
   select_kernels();
 }
 
@@ -322,6 +324,13 @@ void Engine::release_scratch() {
   std::vector<std::vector<uint32_t>>().swap(chunk_order_);
   batch_.release();
   if (forcing_) forcing_->release_scratch();
+  if (ahead_) {
+    ahead_->task.wait();
+    ahead_->step = ~uint64_t(0);
+    std::vector<uint32_t>().swap(ahead_->slots);
+    std::vector<Vec3>().swap(ahead_->xi);
+    ahead_->noise.release_scratch();
+  }
 }
 
 size_t Engine::bytes() const {

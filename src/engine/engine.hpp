@@ -22,6 +22,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/background_task.hpp"
 #include "core/snapshot.hpp"
 #include "core/vec3.hpp"
 #include "core/worker_pool.hpp"
@@ -199,6 +200,18 @@ class Engine {
   std::vector<std::vector<uint32_t>> chunk_order_;   // rebuild(): flattened order of chunks > 0
   BatchCopy batch_;                                  // rebuild(): r, v in flattened order
   std::unique_ptr<WorkerPool> pool_;                 // threads of the batch work
+  // Global kicks on more than one thread: the next kick's pairing and xi, drawn by a
+  // background thread while the event loop runs (kicks.cpp). Counter-based draws, so they
+  // are the numbers drawn in place. On the heap: the job holds its address, not the engine's.
+  struct KickAhead {
+    explicit KickAhead(const WhiteNoise& w) : noise(w) {}
+    WhiteNoise noise;  // a copy: its own scratch, and the strength it was drawn with
+    uint64_t step = ~uint64_t(0);  // the kick step whose draws are in slots, xi
+    std::vector<uint32_t> slots;
+    std::vector<Vec3> xi;
+    BackgroundTask task;  // last: destroyed (joined) first
+  };
+  std::unique_ptr<KickAhead> ahead_;
   void (Engine::*offer_layer_)(uint32_t) = nullptr;  // the kernel of rebuild() (select_kernels)
   EngineStats stats_;
   double t_now_ = 0, ke_ = 0;  // ke_: running total kinetic energy

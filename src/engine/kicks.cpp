@@ -7,21 +7,33 @@
 
 namespace grangas {
 
-// N_k comparable to N: each pair's xi drawn once (pairs split over the threads), then every
+// N_k comparable to N: each pair's xi drawn once (pairs split over the threads, or drawn
+// ahead by the background thread when there is more than one thread), then every
 // particle is brought to t and kicked (looking up its pair slot by id), then one batch
 // re-prediction with the horizon at the next kick. The energy sums are taken over fixed
 // blocks of kSumBlock particles in memory order and the block sums added in block order,
 // so they do not depend on the number of threads.
 void Engine::global_kick(double t, uint64_t step) {
   constexpr uint32_t kSumBlock = 4096;
-  forcing_->select_all(step, kick_slots_);
   const uint32_t pairs = forcing_->pairs();
-  kick_xi_.resize(pairs);
   const unsigned tasks = pool_->size();
-  pool_->run(tasks, [&](unsigned c) {
-    forcing_->kicks(step, kick_xi_.data(), uint32_t(uint64_t(pairs) * c / tasks),
-                    uint32_t(uint64_t(pairs) * (c + 1) / tasks));
-  });
+  bool drawn = false;  // by the background thread, during the event loop
+  if (ahead_) {
+    ahead_->task.wait();
+    if (ahead_->step == step && ahead_->noise.strength() == forcing_->strength()) {
+      kick_slots_.swap(ahead_->slots);
+      kick_xi_.swap(ahead_->xi);
+      drawn = true;
+    }
+  }
+  if (!drawn) {
+    forcing_->select_all(step, kick_slots_);
+    kick_xi_.resize(pairs);
+    pool_->run(tasks, [&](unsigned c) {
+      forcing_->kicks(step, kick_xi_.data(), uint32_t(uint64_t(pairs) * c / tasks),
+                      uint32_t(uint64_t(pairs) * (c + 1) / tasks));
+    });
+  }
   stats_.ke_integral += ke_ * (t - t_now_);
   t_now_ = t;
   const uint32_t blocks = (n_ + kSumBlock - 1) / kSumBlock;
@@ -54,6 +66,16 @@ void Engine::global_kick(double t, uint64_t step) {
   ke_ += total_gain;
   if (rebuilds_since_reorder_ >= p_.reorder_every) reorder();
   rebuild();
+  if (ahead_) {  // the next kick's draws, while the event loop runs on this thread
+    KickAhead* k = ahead_.get();
+    k->step = step + 1;
+    k->noise.set_strength(forcing_->strength());  // the job is idle: waited for above
+    k->task.launch([k] {
+      k->noise.select_all(k->step, k->slots);
+      k->xi.resize(k->noise.pairs());
+      k->noise.kicks(k->step, k->xi.data(), 0, k->noise.pairs());
+    });
+  }
 }
 
 // Few particles per kick: kick them, then re-predict each; their stale partners are

@@ -104,5 +104,33 @@ TEST(EngineThreads, ResumeOnAnotherThreadCount) {
   }
 }
 
+// With more than one thread the next kick's draws are made ahead, during the event loop,
+// with the strength of that moment. A strength changed between calls (as the run's
+// equilibration does) and scratch released between calls must still give the in-place
+// draws: the same trajectory as on one thread, and one that differs from the unchanged run.
+TEST(EngineThreads, KicksDrawnAheadFollowAStrengthChange) {
+  const uint32_t n = 3000;
+  auto changed = [&](unsigned threads, bool change = true) {
+    const EngineParams p = params(n, 0.5, true, threads);
+    Engine eng(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 3));
+    Result r;
+    eng.set_collision_log(&r.log);
+    eng.advance_to(0.3);
+    if (change) eng.set_noise_strength(2.5);
+    eng.advance_to(0.6);
+    eng.release_scratch();
+    if (change) eng.set_noise_strength(0.5);
+    eng.advance_to(0.9);
+    r.snap = eng.snapshot();
+    r.stats = eng.stats();
+    return r;
+  };
+  const Result one = changed(1);
+  expect_same(one, changed(2));
+  expect_same(one, changed(3));
+  const Result plain = changed(2, false);  // strength 1 throughout
+  EXPECT_GT(one.stats.injected_energy, 1.2 * plain.stats.injected_energy);
+}
+
 }  // namespace
 }  // namespace grangas
