@@ -295,6 +295,9 @@ void Engine::rebuild() {
     tree_.build_groups(g0, g1);
   });
   tree_.build_upper();
+  // Without global kicks a batch comes only at the start of a segment (every reorder interval,
+  // ~10^6 events apart at the paper's N): its copy is not worth its 52 B/particle in between.
+  if (!(forcing_ && forcing_->global())) batch_.release();
   ++stats_.rebuilds;
   ++rebuilds_since_reorder_;
 }
