@@ -2,8 +2,9 @@
 // work (the engine draws the next kick's random numbers during the event loop).
 //
 // What it offers: launch(f) hands f to the thread (waiting first for any earlier job);
-// wait() blocks until the job is done and rethrows its exception. The thread sleeps on a
-// condition variable between jobs (no busy-waiting) and is started by the first launch().
+// wait() blocks until the job is done and rethrows its exception; wait_idle() only blocks.
+// The thread sleeps on a condition variable between jobs (no busy-waiting) and is started by
+// the first launch().
 #pragma once
 #include <condition_variable>
 #include <exception>
@@ -43,6 +44,11 @@ class BackgroundTask {
     std::unique_lock<std::mutex> lock(mu_);
     cv_.wait(lock, [this] { return !busy_; });
     if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+  // Blocks until the job is done, leaving its error (if any) for the next wait().
+  void wait_idle() {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait(lock, [this] { return !busy_; });
   }
 
  private:

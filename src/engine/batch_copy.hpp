@@ -1,9 +1,10 @@
-// engine/batch_copy.hpp — (private) the batch re-prediction's copy of the state: positions
-// and velocities in the flattened cell order, one array per component.
+// engine/batch_copy.hpp — (private) the batch re-prediction's copy of the state: positions,
+// velocities and cells in the flattened cell order, one array per component.
 //
 // The vector pair kernels of rebuild() read four consecutive candidates with one load per
-// component instead of gathering them from four particle lines. Scratch, not state: rebuilt
-// at every batch from the synchronised particles, freed by Engine::release_scratch().
+// component instead of gathering them from four particle lines (every kernel reads the
+// cells). Scratch, not state: refilled at every batch from the synchronised particles, freed
+// by Engine::release_scratch() and, without global kicks, after each batch.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -20,8 +21,8 @@ class BatchCopy {
     const double *x, *y, *z, *vx, *vy, *vz;
     const uint32_t* cell;  // packed cell coordinates (Particle::cell)
   };
-  // n entries, plus at least 4 zeros after each double array: a four-wide load starting at any entry
-  // stays inside (the lanes past the end are masked by the kernels).
+  // n entries, plus at least 4 zeros after each double array: a four-wide load starting at any
+  // entry stays inside (the lanes past the end are masked by the kernels).
   void resize(uint32_t n) {
     stride_ = (size_t(n) + 4 + 3) & ~size_t(3);
     if (data_.size() != 6 * stride_) data_.assign(6 * stride_, 0.0);

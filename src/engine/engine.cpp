@@ -325,7 +325,10 @@ void Engine::release_scratch() {
   batch_.release();
   if (forcing_) forcing_->release_scratch();
   if (ahead_) {
-    ahead_->task.wait();
+    try {
+      ahead_->task.wait();
+    } catch (...) {  // the job's error is dropped with its buffers: they are only scratch
+    }
     ahead_->step = ~uint64_t(0);
     std::vector<uint32_t>().swap(ahead_->slots);
     std::vector<Vec3>().swap(ahead_->xi);
@@ -334,13 +337,19 @@ void Engine::release_scratch() {
 }
 
 size_t Engine::bytes() const {
+  size_t ahead_bytes = 0;
+  if (ahead_) {
+    ahead_->task.wait_idle();  // its buffers are the job's until then
+    ahead_bytes =
+        ahead_->slots.capacity() * 4 + ahead_->xi.capacity() * sizeof(Vec3) + ahead_->noise.bytes();
+  }
   size_t chunk_bytes = 0;
   for (const auto& c : chunk_order_) chunk_bytes += c.capacity() * 4;
   return part_.capacity() * sizeof(Particle) + id_.capacity() * 4 + ev_.capacity() * sizeof(Event) +
          index_of_id_.capacity() * 4 + grid_.bytes() + tree_.bytes() +
          (kick_slots_.capacity() + kick_ids_.capacity() + cell_start_.capacity()) * 4 +
          kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0) + chunk_bytes +
-         batch_.bytes();
+         batch_.bytes() + ahead_bytes;
 }
 
 }  // namespace grangas

@@ -136,8 +136,9 @@ class Engine {
   // Smallest pair distance over all pairs, O(N^2): the overlap check of the tests.
   double min_pair_distance_all_pairs() const;
   size_t bytes() const;
-  // Frees the scratch arrays of the kicks and the batch re-prediction (~80 bytes per particle
-  // with global kicks: pair slots, xi, flattened order and its copy of r and v, cell starts); the next kick or rebuild
+  // Frees the scratch arrays of the kicks and the batch re-prediction (with global kicks ~80
+  // bytes per particle on one thread, ~100 on more: pair slots, xi, the flattened order and
+  // its copy of r and v, cell starts, and the draws made ahead); the next kick or rebuild
   // makes them again. For callers that need the memory between two advance_to() calls (the
   // run's correlation pass). Changes no result: scratch is no state.
   void release_scratch();
@@ -174,6 +175,8 @@ class Engine {
   void reorder();
   void global_kick(double t, uint64_t step);
   void few_kicks(double t, uint64_t step);
+  bool take_kicks_ahead(uint64_t step);
+  void draw_kicks_ahead(uint64_t step);
   // helpers
   Vec3 position_now(const Particle& a) const;  // drifted to time(), wrapped into [0, L)
   void advance(Particle& a, double t) const {
@@ -197,16 +200,16 @@ class Engine {
   std::vector<uint32_t> kick_slots_, kick_ids_;
   std::vector<Vec3> kick_xi_;         // global_kick(): xi of each pair
   std::vector<uint32_t> cell_start_;  // rebuild(): first index into its order of each cell
-  std::vector<std::vector<uint32_t>> chunk_order_;   // rebuild(): flattened order of chunks > 0
-  BatchCopy batch_;                                  // rebuild(): r, v in flattened order
-  std::unique_ptr<WorkerPool> pool_;                 // threads of the batch work
+  std::vector<std::vector<uint32_t>> chunk_order_;  // rebuild(): flattened order of chunks > 0
+  BatchCopy batch_;                                 // rebuild(): r, v, cells in flattened order
+  std::unique_ptr<WorkerPool> pool_;                // threads of the batch work
   // Global kicks on more than one thread: the next kick's pairing and xi, drawn by a
   // background thread while the event loop runs (kicks.cpp). Counter-based draws, so they
   // are the numbers drawn in place. On the heap: the job holds its address, not the engine's.
   struct KickAhead {
     explicit KickAhead(const WhiteNoise& w) : noise(w) {}
-    WhiteNoise noise;  // a copy: its own scratch, and the strength it was drawn with
-    uint64_t step = ~uint64_t(0);  // the kick step whose draws are in slots, xi
+    WhiteNoise noise;              // a copy: its own scratch, and the strength it was drawn with
+    uint64_t step = ~uint64_t(0);  // the kick step whose draws are complete in slots, xi
     std::vector<uint32_t> slots;
     std::vector<Vec3> xi;
     BackgroundTask task;  // last: destroyed (joined) first

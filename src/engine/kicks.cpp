@@ -1,6 +1,7 @@
 // engine/kicks.cpp — the kicks of the white-noise forcing (Sec. II): all particles at once
 // (then one batch re-prediction) or a few, each re-predicted alone.
 #include <algorithm>
+#include <bit>
 #include <vector>
 
 #include "engine/engine.hpp"
@@ -17,15 +18,7 @@ void Engine::global_kick(double t, uint64_t step) {
   constexpr uint32_t kSumBlock = 4096;
   const uint32_t pairs = forcing_->pairs();
   const unsigned tasks = pool_->size();
-  bool drawn = false;  // by the background thread, during the event loop
-  if (ahead_) {
-    ahead_->task.wait();
-    if (ahead_->step == step && ahead_->noise.strength() == forcing_->strength()) {
-      kick_slots_.swap(ahead_->slots);
-      kick_xi_.swap(ahead_->xi);
-      drawn = true;
-    }
-  }
+  const bool drawn = take_kicks_ahead(step);  // by the background thread, during the event loop
   if (!drawn) {
     forcing_->select_all(step, kick_slots_);
     kick_xi_.resize(pairs);
@@ -33,6 +26,7 @@ void Engine::global_kick(double t, uint64_t step) {
       forcing_->kicks(step, kick_xi_.data(), uint32_t(uint64_t(pairs) * c / tasks),
                       uint32_t(uint64_t(pairs) * (c + 1) / tasks));
     });
+    if (ahead_) forcing_->release_scratch();  // its permutation: the next draws are ahead's
   }
   stats_.ke_integral += ke_ * (t - t_now_);
   t_now_ = t;
@@ -66,15 +60,43 @@ void Engine::global_kick(double t, uint64_t step) {
   ke_ += total_gain;
   if (rebuilds_since_reorder_ >= p_.reorder_every) reorder();
   rebuild();
-  if (ahead_) {  // the next kick's draws, while the event loop runs on this thread
-    KickAhead* k = ahead_.get();
-    k->step = step + 1;
-    k->noise.set_strength(forcing_->strength());  // the job is idle: waited for above
-    k->task.launch([k] {
-      k->noise.select_all(k->step, k->slots);
+  if (ahead_) draw_kicks_ahead(step + 1);
+}
+
+// The draws for `step` made by the background thread, into kick_slots_ and kick_xi_: true
+// only if that job finished (its last act is to name its step) with the strength of now
+// (compared bit for bit). A job that failed leaves nothing to take; the caller draws in
+// place, so an error of the helper never reaches the event loop.
+bool Engine::take_kicks_ahead(uint64_t step) {
+  if (!ahead_) return false;
+  try {
+    ahead_->task.wait();
+  } catch (...) {
+    ahead_->step = ~uint64_t(0);
+    return false;
+  }
+  if (ahead_->step != step || std::bit_cast<uint64_t>(ahead_->noise.strength()) !=
+                                  std::bit_cast<uint64_t>(forcing_->strength()))
+    return false;
+  kick_slots_.swap(ahead_->slots);
+  kick_xi_.swap(ahead_->xi);
+  ahead_->step = ~uint64_t(0);
+  return true;
+}
+
+// Starts drawing kick `step` on the background thread (idle: take_kicks_ahead waited for it).
+void Engine::draw_kicks_ahead(uint64_t step) {
+  KickAhead* k = ahead_.get();
+  k->step = ~uint64_t(0);
+  k->noise.set_strength(forcing_->strength());
+  try {
+    k->task.launch([k, step] {
+      k->noise.select_all(step, k->slots);
       k->xi.resize(k->noise.pairs());
-      k->noise.kicks(k->step, k->xi.data(), 0, k->noise.pairs());
+      k->noise.kicks(step, k->xi.data(), 0, k->noise.pairs());
+      k->step = step;  // last: the buffers are complete
     });
+  } catch (...) {  // no thread to be had: the next kick draws in place
   }
 }
 

@@ -149,8 +149,7 @@ template <bool kVector>
         const v4d ux = vxb - avx, uy = vyb - avy, uz = vzb - avz;
         const v4d bb = (dx * ux + dy * uy) + dz * uz;
         const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
-        const v4l pass =
-            (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & (lane < (long long)(b1 - b));
+        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & (lane < (long long)(b1 - b));
         if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0))
           for (int l = 0; l < 4; ++l)
             if (pass[l]) offer(i, order[b + l], shift, best, partner);
@@ -272,7 +271,7 @@ void Engine::rebuild() {
       for (uint32_t lc = layer0(c) * m * m; lc < layer0(c + 1) * m * m; ++lc)
         cell_start_[lc] += base;
     }
-    // The vector kernels' copy; drifted to t_now_ (a no-op: the state is synchronised).
+    // The kernels' copy; drifted to t_now_ (a no-op: the state is synchronised).
     for (uint32_t k = base; k < count[c + 1]; ++k) {
       const Particle& a = part_[kick_slots_[k]];
       batch_.set(k, a.r + (t_now_ - a.t) * a.v, a.v, a.cell);

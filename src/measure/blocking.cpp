@@ -30,12 +30,6 @@ Level level_of(const std::vector<double>& y) {
   const double se = std::sqrt(c0 / double(m - 1));
   return {se, se / std::sqrt(2.0 * double(m - 1)), m};
 }
-std::vector<double> x_finite_mean_removed(const std::vector<double>& x, double mean) {
-  std::vector<double> y;
-  for (double v : x)
-    if (std::isfinite(v)) y.push_back(v - mean);
-  return y;
-}
 
 // Short series (the paper's M = 50): blocks of a few data sets leave too few blocks for the
 // plateau rule to see a correlation time of a few sets (AR(1) with tau_int = 2 at n = 50: it
@@ -84,6 +78,8 @@ Blocking blocking(const std::vector<double>& x) {
   for (double v : y) s += (v - b.mean) * (v - b.mean);
   b.std = std::sqrt(s / double(b.n - 1));
   b.se_naive = b.std / std::sqrt(double(b.n));
+  std::vector<double> centred(y);  // for the lag-1 check: the blocking below overwrites y
+  for (double& v : centred) v -= b.mean;
 
   // Level l averages pairs of level l - 1 (an odd last value is dropped), FP Eq. 20.
   std::vector<Level> levels;
@@ -117,7 +113,7 @@ Blocking blocking(const std::vector<double>& x) {
   b.correlated = chosen > 0;
   b.se = levels[size_t(chosen)].se;
   b.se_err = levels[size_t(chosen)].err;
-  ar1_check(x_finite_mean_removed(x, b.mean), std::ldexp(1.0, top), b);
+  ar1_check(centred, std::ldexp(1.0, top), b);
   b.tau_int = b.se_naive > 0 ? 0.5 * (b.se / b.se_naive) * (b.se / b.se_naive) : 0.5;
   return b;
 }

@@ -127,11 +127,13 @@ TEST(EngineState, FreshEngineStateRestoresBitForBit) {
 TEST(EngineState, ReleasedScratchChangesNothing) {
   for (const uint32_t kicked : {300u, 10u}) {
     const StateCase c{.kicked = kicked};
-    const EngineParams p = params(c);
+    EngineParams p = params(c);
+    p.threads = 2;  // with global kicks, the draws made ahead are scratch too
     const auto pos = lattice_positions(c.n, p.box_length);
     const auto vel = maxwellian_velocities(c.n, 1.0, 3);
     std::vector<CollisionRecord> log_a, log_b;
     Engine a(p, pos, vel), b(p, pos, vel);
+    const size_t fresh = Engine(p, pos, vel).bytes();  // no scratch made yet
     a.set_collision_log(&log_a);
     b.set_collision_log(&log_b);
     for (double t : {1.0, 2.0, 3.5, 5.0}) {
@@ -139,8 +141,9 @@ TEST(EngineState, ReleasedScratchChangesNothing) {
       ASSERT_TRUE(b.advance_to(t));
       const size_t before = b.bytes();
       b.release_scratch();
+      EXPECT_EQ(b.bytes(), fresh) << "kicked " << kicked << ", t = " << t;  // all of it freed
       if (kicked == c.n) {
-        EXPECT_LT(b.bytes() + 4 * c.n, before) << "kicked " << kicked;
+        EXPECT_GT(before, fresh + 60 * c.n) << "kicked " << kicked;  // it was there to free
       }
     }
     ASSERT_GT(log_a.size(), 1000u);

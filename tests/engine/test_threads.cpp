@@ -129,6 +129,7 @@ TEST(EngineThreads, KicksDrawnAheadFollowAStrengthChange) {
   expect_same(one, changed(2));
   expect_same(one, changed(3));
   const Result plain = changed(2, false);  // strength 1 throughout
+  expect_same(changed(1, false), plain);
   EXPECT_GT(one.stats.injected_energy, 1.2 * plain.stats.injected_energy);
 }
 
