@@ -33,9 +33,7 @@ struct DsmcArgs {
 };
 
 int dsmc_command(const DsmcArgs& args) {
-  const Config config = args.config_path.empty()
-                            ? parse_config("", args.overrides)
-                            : load_config_file(args.config_path, args.overrides);
+  const Config config = load_config(args.config_path, args.overrides);
   if (args.dry_run) {
     fmt::print("{}", to_toml(config));
     return kExitOk;

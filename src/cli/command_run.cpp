@@ -56,9 +56,7 @@ int run_command(const RunArgs& args) {
     if (mpi_launched()) return run_replicas_mpi(config, options);
     return resume_simulation(options);
   }
-  const Config config = args.config_path.empty()
-                            ? parse_config("", args.overrides)
-                            : load_config_file(args.config_path, args.overrides);
+  const Config config = load_config(args.config_path, args.overrides);
   if (args.dry_run) {
     fmt::print("{}", to_toml(config));
     return kExitOk;

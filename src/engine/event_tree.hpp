@@ -56,17 +56,11 @@ class EventTree {
     }
     uint32_t k = leaf >> 2;
     {  // level 1 from the leaf times
-      const double* c = &leaf_time_[size_t(k) << 2];
-      uint32_t w = 0;
-      double best = c[0];
-      if (c[1] < best) best = c[1], w = 1;
-      if (c[2] < best) best = c[2], w = 2;
-      if (c[3] < best) best = c[3], w = 3;
+      const Node best = least_leaf_of_group(k);
       Node& nd = nodes_[offset_[1] + k];
-      const uint32_t wl = (k << 2) + w;
-      if (nd.leaf == wl && nd.time == best) return;
-      nd.time = best;
-      nd.leaf = wl;
+      if (nd.leaf == best.leaf && nd.time == best.time) return;
+      nd.time = best.time;
+      nd.leaf = best.leaf;
     }
     for (uint32_t lev = 2; lev < levels_; ++lev) {
       const Node* c = &nodes_[offset_[lev - 1] + (size_t(k >> 2) << 2)];
@@ -91,15 +85,7 @@ class EventTree {
   // level 1 for groups [g0, g1) of four leaves, then the levels above.
   uint32_t groups() const { return levels_ > 1 ? count_[1] : 0; }
   void build_groups(uint32_t g0, uint32_t g1) {
-    for (uint32_t k = g0; k < g1; ++k) {
-      const double* c = &leaf_time_[size_t(k) << 2];
-      uint32_t w = 0;
-      double best = c[0];
-      if (c[1] < best) best = c[1], w = 1;
-      if (c[2] < best) best = c[2], w = 2;
-      if (c[3] < best) best = c[3], w = 3;
-      nodes_[offset_[1] + k] = Node{best, (k << 2) + w, 0};
-    }
+    for (uint32_t k = g0; k < g1; ++k) nodes_[offset_[1] + k] = least_leaf_of_group(k);
   }
   void build_upper() {
     if (levels_ == 1) {
@@ -126,6 +112,16 @@ class EventTree {
     uint32_t leaf, pad;
   };
   const Node& root() const { return levels_ > 1 ? nodes_[offset_[levels_ - 1]] : single_; }
+  // The earliest of leaves 4k .. 4k + 3, the first of equal times.
+  Node least_leaf_of_group(uint32_t k) const {
+    const double* c = &leaf_time_[size_t(k) << 2];
+    uint32_t w = 0;
+    double best = c[0];
+    if (c[1] < best) best = c[1], w = 1;
+    if (c[2] < best) best = c[2], w = 2;
+    if (c[3] < best) best = c[3], w = 3;
+    return Node{best, (k << 2) + w, 0};
+  }
   static size_t pad4(size_t n) { return (n + 3) & ~size_t(3); }
 
   std::vector<uint32_t> count_;

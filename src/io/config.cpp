@@ -284,6 +284,10 @@ Config parse_config(const std::string& toml_text, const std::vector<std::string>
   return parse_document(toml_text, "the config", overrides);
 }
 
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return path.empty() ? parse_config("", overrides) : load_config_file(path, overrides);
+}
+
 Config load_config_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {

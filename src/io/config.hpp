@@ -101,6 +101,8 @@ struct Config {
 // form "table.key=value" in order. Throws InputError on any bad key or value.
 Config parse_config(const std::string& toml_text, const std::vector<std::string>& overrides = {});
 Config load_config_file(const std::string& path, const std::vector<std::string>& overrides = {});
+// A command's config: the file at `path`, or the defaults when it is empty, with the overrides.
+Config load_config(const std::string& path, const std::vector<std::string>& overrides);
 // The fully resolved configuration as TOML; parse_config(to_toml(c)) == c.
 std::string to_toml(const Config& c);
 
