@@ -98,6 +98,12 @@ TEST(ReferenceEngine, InelasticSameEvents) {
 TEST(ReferenceEngine, GlobalKicksSameEvents) {
   compare({128, 0.214, 0.5, 1.5, 128});
 }
+// 3 and 4 cells a side, odd N: every row of the batch wraps at the box faces, and the
+// vector kernels' four-wide loads run past the ends of short ranges (masked).
+TEST(ReferenceEngine, GlobalKicksSmallBoxesSameEvents) {
+  compare({21, 0.214, 0.5, 3.0, 20});
+  compare({35, 0.214, 0.5, 2.0, 34});
+}
 TEST(ReferenceEngine, FewKicksSameEvents) {
   compare({100, 0.1, 0.3, 3.0, 6});
 }

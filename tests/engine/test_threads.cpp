@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "engine/engine.hpp"
 #include "engine/initial_state.hpp"
@@ -101,6 +102,32 @@ TEST(EngineThreads, ResumeOnAnotherThreadCount) {
     b.advance_to(1.0);
     expect_same({{}, a.snapshot(), a.stats()}, {{}, b.snapshot(), b.stats()});
     EXPECT_GT(a.stats().collisions, stats.collisions + 1000);
+  }
+}
+
+// The vector kernels read four candidates at a time past the end of a range (masked): small
+// boxes (3 and 4 cells a side, where every row wraps) and every N mod 4 give the scalar
+// kernel's trajectory. (The wrap itself, shared by all kernels, is checked against the
+// reference engine: ReferenceEngine.GlobalKicksSmallBoxesSameEvents.)
+TEST(EngineThreads, KernelsAgreeInSmallBoxesAndAnyRemainder) {
+  for (uint32_t n : {20u, 21u, 23u, 30u, 31u, 33u, 35u, 64u, 101u}) {  // 3, 3, 3, 4, ... cells a side
+    auto go = [&](unsigned threads, Simd simd) {
+      EngineParams p = params(n, 0.5, true, threads, simd);
+      p.forcing->kicked = n & ~1u;  // N_k even
+      Engine eng(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 5));
+      Result r;
+      eng.set_collision_log(&r.log);
+      eng.advance_to(8.0);
+      r.snap = eng.snapshot();
+      r.stats = eng.stats();
+      return r;
+    };
+    const Result scalar = go(1, Simd::Scalar);
+    ASSERT_GT(scalar.log.size(), 15u * n) << "N = " << n;
+    ASSERT_GT(scalar.stats.rebuilds, 50u);
+    SCOPED_TRACE("N = " + std::to_string(n));
+    expect_same(scalar, go(1, Simd::Auto));
+    expect_same(scalar, go(2, Simd::Baseline));
   }
 }
 
