@@ -110,7 +110,8 @@ TEST(EngineThreads, ResumeOnAnotherThreadCount) {
 // kernel's trajectory. (The wrap itself, shared by all kernels, is checked against the
 // reference engine: ReferenceEngine.GlobalKicksSmallBoxesSameEvents.)
 TEST(EngineThreads, KernelsAgreeInSmallBoxesAndAnyRemainder) {
-  for (uint32_t n : {20u, 21u, 23u, 30u, 31u, 33u, 35u, 64u, 101u}) {  // 3, 3, 3, 4, ... cells a side
+  // 20-23 spheres: 3 cells a side; 30-35: 4; then 5 and 6.
+  for (uint32_t n : {20u, 21u, 23u, 30u, 31u, 33u, 35u, 64u, 101u}) {
     auto go = [&](unsigned threads, Simd simd) {
       EngineParams p = params(n, 0.5, true, threads, simd);
       p.forcing->kicked = n & ~1u;  // N_k even
