@@ -102,7 +102,7 @@ TEST(ReferenceEngine, GlobalKicksSameEvents) {
 // vector kernels' four-wide loads run past the ends of short ranges (masked).
 TEST(ReferenceEngine, GlobalKicksSmallBoxesSameEvents) {
   compare({21, 0.214, 0.5, 3.0, 20});
-  compare({35, 0.214, 0.5, 2.0, 34});
+  compare({63, 0.214, 0.5, 2.0, 62});
 }
 TEST(ReferenceEngine, FewKicksSameEvents) {
   compare({100, 0.1, 0.3, 3.0, 6});

@@ -110,7 +110,7 @@ TEST(EngineThreads, ResumeOnAnotherThreadCount) {
 // kernel's trajectory. (The wrap itself, shared by all kernels, is checked against the
 // reference engine: ReferenceEngine.GlobalKicksSmallBoxesSameEvents.)
 TEST(EngineThreads, KernelsAgreeInSmallBoxesAndAnyRemainder) {
-  // 20-23 spheres: 3 cells a side; 30-35: 4; then 5 and 6.
+  // 20 to 35 spheres: 3 cells a side; 64: 4; 101: 5.
   for (uint32_t n : {20u, 21u, 23u, 30u, 31u, 33u, 35u, 64u, 101u}) {
     auto go = [&](unsigned threads, Simd simd) {
       EngineParams p = params(n, 0.5, true, threads, simd);
