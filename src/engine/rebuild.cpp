@@ -127,7 +127,7 @@ template <bool kVector>
   // The particle at flattened index a (array index i, best candidate so far best/partner)
   // against flattened indices [b0, b1), all shifted by `shift`. Vector kernels: four
   // candidates at a time from the flattened copy (contiguous loads, lanes past b1 masked; the
-  // first four are tested even when the range is empty, which costs less than the branch),
+  // first four are tested even when the range is empty: no branch on that, not measured alone),
   // computing only pair_time's pruning test with the same IEEE operations in the same order
   // and no FMA (the state is synchronised, so the drift terms are exact zeros): the same
   // verdict as the scalar test. The few pairs that pass go through pair_time itself, so the
