@@ -1,9 +1,11 @@
 // Tests of write_file_atomic: content, replacement, permissions, and no damage on failure.
 #include "io/atomic_file.hpp"
 
+#include <grp.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -91,11 +93,37 @@ TEST_F(AtomicFile, TargetThatIsADirectoryIsLeftAlone) {
   EXPECT_EQ(entries(), 1u);  // no temporary left behind
 }
 
+// Directory permissions bind only an unprivileged process, and CI runs as root: there the
+// attempt runs in a child that has dropped to nobody (uid and gid 65534), so the test runs
+// everywhere instead of skipping.
 TEST_F(AtomicFile, ReadOnlyDirectoryKeepsTheOldFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
   write_file_atomic(dir_ / "r.txt", "old");
   fs::permissions(dir_, fs::perms::owner_write, fs::perm_options::remove);
-  EXPECT_THROW(write_file_atomic(dir_ / "r.txt", "new"), std::system_error);
+  if (::geteuid() == 0) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      int code = 3;  // could not drop to nobody
+      if (::setgroups(0, nullptr) == 0 && ::setgid(65534) == 0 && ::setuid(65534) == 0) {
+        try {
+          write_file_atomic(dir_ / "r.txt", "new");
+          code = 1;  // written
+        } catch (const std::system_error&) {
+          code = 0;  // refused, as it must be
+        } catch (...) {
+          code = 2;  // refused with the wrong error
+        }
+      }
+      ::_exit(code);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0)
+        << "0: refused with std::system_error, 1: written, 2: another error, 3: no setuid";
+  } else {
+    EXPECT_THROW(write_file_atomic(dir_ / "r.txt", "new"), std::system_error);
+  }
   fs::permissions(dir_, fs::perms::owner_write, fs::perm_options::add);
   EXPECT_EQ(slurp(dir_ / "r.txt"), "old");
   EXPECT_EQ(entries(), 1u);
