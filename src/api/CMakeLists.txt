@@ -15,7 +15,7 @@ target_compile_features(grangas_api INTERFACE cxx_std_20)
 # run/run.hpp, io/config.hpp, dsmc/*.hpp, ...); io/config.hpp includes no other io header.
 set(GRANGAS_PUBLIC_HEADERS
   core/byte_codec.hpp core/errors.hpp core/exit_codes.hpp core/random.hpp core/snapshot.hpp
-  core/vec3.hpp core/worker_pool.hpp core/background_task.hpp core/ziggurat.hpp
+  core/vec3.hpp core/worker_pool.hpp core/ziggurat.hpp
   theory/enskog.hpp theory/report.hpp theory/sonine_a3.hpp theory/sonine_polynomials.hpp
   theory/sonine_theory.hpp theory/hcs.hpp
   forcing/white_noise.hpp

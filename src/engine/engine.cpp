@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "core/errors.hpp"
+#include "engine/kick_ahead.hpp"
 
 namespace grangas {
 
@@ -44,6 +45,10 @@ Engine::Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::v
   ke_ = kinetic_energy();
   collapse_t0_ = start_time;
 }
+
+Engine::~Engine() = default;
+Engine::Engine(Engine&&) noexcept = default;
+Engine& Engine::operator=(Engine&&) noexcept = default;
 
 void Engine::setup() {
   if ((p_.interrupt_every & (p_.interrupt_every - 1)) != 0 || p_.interrupt_every == 0)

@@ -22,7 +22,6 @@
 #include <string_view>
 #include <vector>
 
-#include "core/background_task.hpp"
 #include "core/snapshot.hpp"
 #include "core/vec3.hpp"
 #include "core/worker_pool.hpp"
@@ -99,6 +98,9 @@ class Engine {
   // The engine that save_state() wrote, continuing bit for bit (p: the same parameters, but
   // F is taken from the state). Throws std::invalid_argument if the bytes are not such a state.
   Engine(const EngineParams& p, std::string_view state);
+  ~Engine();  // out of line, as the moves: KickAhead is complete only in the engine's files
+  Engine(Engine&&) noexcept;
+  Engine& operator=(Engine&&) noexcept;
 
   // Wall clock, stop flags: returns true to interrupt advance_to(). It must not touch the engine.
   using Interrupt = std::function<bool()>;
@@ -203,17 +205,9 @@ class Engine {
   std::vector<std::vector<uint32_t>> chunk_order_;  // rebuild(): flattened order of chunks > 0
   BatchCopy batch_;                                 // rebuild(): r, v, cells in flattened order
   std::unique_ptr<WorkerPool> pool_;                // threads of the batch work
-  // Global kicks on more than one thread: the next kick's pairing and xi, drawn by a
-  // background thread while the event loop runs (kicks.cpp). Counter-based draws, so they
-  // are the numbers drawn in place. On the heap: the job holds its address, not the engine's.
-  struct KickAhead {
-    explicit KickAhead(const WhiteNoise& w) : noise(w) {}
-    WhiteNoise noise;              // a copy: its own scratch, and the strength it was drawn with
-    uint64_t step = ~uint64_t(0);  // the kick step whose draws are complete in slots, xi
-    std::vector<uint32_t> slots;
-    std::vector<Vec3> xi;
-    BackgroundTask task;  // last: destroyed (joined) first
-  };
+  // Global kicks on more than one thread: the next kick's draws, made during the event loop
+  // (engine/kick_ahead.hpp, kicks.cpp).
+  struct KickAhead;
   std::unique_ptr<KickAhead> ahead_;
   void (Engine::*offer_layer_)(uint32_t) = nullptr;  // the kernel of rebuild() (select_kernels)
   EngineStats stats_;

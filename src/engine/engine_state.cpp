@@ -14,6 +14,7 @@
 
 #include "core/byte_codec.hpp"
 #include "engine/engine.hpp"
+#include "engine/kick_ahead.hpp"  // complete for the constructor's unwinding
 
 namespace grangas {
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/engine.hpp"
+#include "engine/kick_ahead.hpp"
 
 namespace grangas {
 
@@ -80,7 +81,6 @@ bool Engine::take_kicks_ahead(uint64_t step) {
     return false;
   kick_slots_.swap(ahead_->slots);
   kick_xi_.swap(ahead_->xi);
-  ahead_->step = ~uint64_t(0);
   return true;
 }
 
