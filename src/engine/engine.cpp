@@ -58,7 +58,11 @@ void Engine::setup() {
   // Cells hold ~cell_occupancy particles, but are never below sigma nor fewer than 3 a side.
   const bool batches = p_.forcing && 2 * uint64_t(p_.forcing->kicked) > n_;
   const double occupancy = p_.cell_occupancy > 0 ? p_.cell_occupancy : (batches ? 0.6 : 0.45);
-  grid_.init(l, std::max(1.0, std::min(std::cbrt(occupancy / density), l / 3)), n_);
+  double width = std::cbrt(occupancy / density);
+  // With near-pair lists the event loop does not scan cells: wider cells only cost the batch
+  // more pairs, and give the lists room for the distance fast particles cover in an interval.
+  if (batches && p_.list_skin > 0) width = std::max(width, 1.0 + p_.list_skin);
+  grid_.init(l, std::max(1.0, std::min(width, l / 3)), n_);
   part_.resize(n_);
   id_.resize(n_);
   ev_.assign(n_, Event{EventTree::kNever, EventTree::kNever, 0, 0, 0, 0, 1});
@@ -141,12 +145,16 @@ bool Engine::run_events(const Interrupt& interrupt) {
           collide(i, j, t);
         } else {  // the partner changed course since: predict again (lazy invalidation)
           ++stats_.stale_events;
-          predict_cells(i, 0, 0, CellGrid::kNone);
+          if (listed_)
+            predict_list(i, CellGrid::kNone);
+          else
+            predict_cells(i, 0, 0, CellGrid::kNone);
           schedule(i);
         }
       } else {
         cross(i, t);
       }
+      if (relist_) relist(t);
     }
     // Checked after the event, so that a continued call starts with the next one.
     if ((++events_ & mask) == 0 || i == n_)
@@ -195,12 +203,21 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   if (log_) log_->push_back({t, id_[i], id_[j], gn});
   // They separate after the collision, so neither can hit the other again until one of
   // them changes course: skip the pair (this also keeps e = 0 pairs from re-colliding).
-  predict_cells(i, 0, 0, j);
-  predict_crossing(i);
-  schedule(i);
-  predict_cells(j, 0, 0, i);
-  predict_crossing(j);
-  schedule(j);
+  if (listed_) {
+    // The lists hold while no speed exceeds their bound: else re-make them now (run_events).
+    relist_ = norm2(a.v) > list_vb2_ || norm2(b.v) > list_vb2_;
+    predict_list(i, j);
+    schedule(i);
+    predict_list(j, i);
+    schedule(j);
+  } else {
+    predict_cells(i, 0, 0, j);
+    predict_crossing(i);
+    schedule(i);
+    predict_cells(j, 0, 0, i);
+    predict_crossing(j);
+    schedule(j);
+  }
   // Only collisions count towards the collapse detector: kicks and crossings at a high rate
   // are no collapse (a tiny forcing.kick_interval made 2^20 kick events look like one).
   if ((++collisions_in_window_ & 0xFFFFFu) == 0) check_collapse();
@@ -328,6 +345,10 @@ void Engine::release_scratch() {
   std::vector<uint32_t>().swap(cell_start_);
   std::vector<std::vector<uint32_t>>().swap(chunk_order_);
   batch_.release();
+  if (listed_)
+    near_.release_found();  // the lists themselves are state until the next kick
+  else
+    near_.release();
   if (forcing_) forcing_->release_scratch();
   if (ahead_) {
     try {
@@ -354,7 +375,7 @@ size_t Engine::bytes() const {
          index_of_id_.capacity() * 4 + grid_.bytes() + tree_.bytes() +
          (kick_slots_.capacity() + kick_ids_.capacity() + cell_start_.capacity()) * 4 +
          kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0) + chunk_bytes +
-         batch_.bytes() + ahead_bytes;
+         batch_.bytes() + near_.bytes() + ahead_bytes;
 }
 
 }  // namespace grangas

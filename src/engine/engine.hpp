@@ -29,6 +29,7 @@
 #include "engine/cell_grid.hpp"
 #include "engine/event_tree.hpp"
 #include "engine/huge_alloc.hpp"
+#include "engine/near_list.hpp"
 #include "engine/particle.hpp"
 #include "forcing/white_noise.hpp"
 
@@ -36,7 +37,8 @@ namespace grangas {
 
 namespace codec {
 class Writer;
-}
+class Reader;
+}  // namespace codec
 
 struct EngineParams {
   double box_length = 0;
@@ -52,6 +54,13 @@ struct EngineParams {
   // nu = 21.4 %, N = 477,500 (docs/performance.md): 0.6 when global kicks re-predict everyone
   // every 0.1 collision times (fewer cells, cheaper batches), 0.45 otherwise (fewer pair checks).
   double cell_occupancy = 0;
+  // Near-pair lists with global kicks (engine/near_list.hpp): cells are made at least
+  // 1 + list_skin wide, and an interval whose fastest particle times list_headroom crosses
+  // at most that skin before the next kick is run on the lists (no cell crossings); a
+  // collision that makes a particle faster than that bound re-makes the lists at once.
+  // list_skin = 0: cells and crossings always. Results do not depend on the thread count.
+  double list_skin = 0.3;
+  double list_headroom = 1.1;
   uint32_t reorder_every = 16;  // rebuilds between spatial reorderings of the arrays
   // Without global kicks the arrays lose their spatial order as particles diffuse: also
   // re-synchronise and re-sort at every multiple of this time (0 = only at advance_to).
@@ -153,6 +162,7 @@ class Engine {
   void setup();  // everything that follows from p_ and n_ alone
   template <class W>
   void write_state(W& w) const;  // the state's layout, into a codec::Writer or Counter
+  void read_lists(codec::Reader& r);  // the near-pair lists of a listed state
   // events (engine.cpp)
   bool run_events(const Interrupt& interrupt);
   void canonicalize();
@@ -163,16 +173,23 @@ class Engine {
   // prediction (predict.cpp)
   void predict_cells(uint32_t i, int axis, int dir, uint32_t skip);  // dir 0: all 27 cells
   void predict_crossing(uint32_t i);
+  void predict_list(uint32_t i, uint32_t skip);  // against the near-pair list only
   void schedule(uint32_t i);
   // batches (rebuild.cpp)
   void sync_all(double t);
+  void refresh_cells();   // after a listed interval: positions into [0, L), cells from them
+  void relist(double t);  // a speed passed the lists' bound: synchronise and re-predict all
   void rebuild();
-  void flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order);
-  template <bool kVector>
+  double flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order);
+  void choose_lists(double vmax2);
+  template <bool kVector, bool kList>
   void offer_layer(uint32_t cz);
   void offer_layer_avx2(uint32_t cz);
   void offer_layer_sse2(uint32_t cz);
   void offer_layer_scalar(uint32_t cz);
+  void offer_layer_avx2_list(uint32_t cz);
+  void offer_layer_sse2_list(uint32_t cz);
+  void offer_layer_scalar_list(uint32_t cz);
   void select_kernels();
   void reorder();
   void global_kick(double t, uint64_t step);
@@ -204,12 +221,19 @@ class Engine {
   std::vector<uint32_t> cell_start_;  // rebuild(): first index into its order of each cell
   std::vector<std::vector<uint32_t>> chunk_order_;  // rebuild(): flattened order of chunks > 0
   BatchCopy batch_;                                 // rebuild(): r, v, cells in flattened order
+  // The interval runs on near-pair lists (state: saved mid-interval): the lists, the bound
+  // on |v|^2 they hold for, and their reach ((1 + delta)^2 - 1 on the gap |dr|^2 - 1).
+  bool listed_ = false, relist_ = false;
+  NearList near_;
+  double list_vb2_ = 0, list_gap_ = 0;
+  std::vector<double> chunk_vmax2_;                 // rebuild(): the fastest |v|^2 of each chunk
   std::unique_ptr<WorkerPool> pool_;                // threads of the batch work
   // Global kicks on more than one thread: the next kick's draws, made during the event loop
   // (engine/kick_ahead.hpp, kicks.cpp).
   struct KickAhead;
   std::unique_ptr<KickAhead> ahead_;
-  void (Engine::*offer_layer_)(uint32_t) = nullptr;  // the kernel of rebuild() (select_kernels)
+  // The kernel of rebuild() (select_kernels); [1]: the one that also makes near-pair lists.
+  void (Engine::*offer_layer_[2])(uint32_t) = {nullptr, nullptr};
   EngineStats stats_;
   double t_now_ = 0, ke_ = 0;  // ke_: running total kinetic energy
   double horizon_ = EventTree::kNever;

@@ -22,7 +22,8 @@ namespace {
 
 constexpr uint32_t kMagic = 0x474E4553;  // "SENG"
 // Version 2 adds the TC counter, the approach-speed histogram and the TC model's memory.
-constexpr uint32_t kVersion = 2;
+// Version 3 adds the near-pair lists of an interval run on them (and their wider cells).
+constexpr uint32_t kVersion = 3;
 
 template <class W>
 void put_stats(W& w, const EngineStats& s) {
@@ -85,6 +86,7 @@ void Engine::write_state(W& w) const {
   for (uint64_t v : {kick_step_, events_, collisions_in_window_}) w.u64(v);
   w.u32(rebuilds_since_reorder_);
   w.boolean(in_segment_);
+  w.boolean(listed_);
   put_stats(w, stats_);
   w.f64s(last_collision_);
   for (uint32_t k = 0; k < n_; ++k) {
@@ -105,6 +107,12 @@ void Engine::write_state(W& w) const {
     w.i32(e.cross_dir);
   }
   for (uint32_t c = 0; c < cells; ++c) w.u32(grid_.head(c));
+  if (listed_) {
+    w.f64(list_vb2_);
+    w.f64(list_gap_);
+    for (uint32_t v : near_.offsets()) w.u32(v);
+    for (uint32_t v : near_.entries()) w.u32(v);
+  }
 }
 
 Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.restitution) {
@@ -117,6 +125,7 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     // Bound N by the bytes present before allocating anything (each particle is > 100 bytes).
     if (n_ < 2 || n_ > r.left() / 100) bad("particle count out of range");
     const uint32_t m = r.u32("cells per side");
+    if (version < 3) p_.list_skin = 0;  // its cells were those of no lists
     setup();
     if (m != grid_.per_side()) bad("cell grid of other parameters");
     for (double* v : {&t_now_, &ke_, &next_kick_, &stop_, &target_, &segment_t0_, &collapse_t0_})
@@ -125,6 +134,8 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     for (uint64_t* v : {&kick_step_, &events_, &collisions_in_window_}) *v = r.u64("counters");
     rebuilds_since_reorder_ = r.u32("counters");
     in_segment_ = r.boolean("segment flag");
+    if (version >= 3) listed_ = r.boolean("list flag");
+    if (listed_ && !in_segment_) bad("near-pair lists outside a segment");
     stats_ = get_stats(r, version);
     if (version >= 2) last_collision_ = r.f64s("TC memory", n_);
     if (p_.tc_time > 0 && last_collision_.size() != n_)
@@ -164,13 +175,16 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
       // Between segments every particle is at time(); inside one, at its last event.
       const bool t_ok = in_segment_ ? segment_t0_ <= a.t && a.t <= t_now_ : a.t == t_now_;
       if (!t_ok || e.partner >= n_ || axis > 2 || (dir != 1 && dir != -1) || std::isnan(e.t_coll) ||
-          std::isnan(e.t_cross) || a.cell >> 30)
+          std::isnan(e.t_cross) || a.cell >> 30 || (listed_ && e.t_cross != EventTree::kNever))
         bad("particle or event out of range");
       // Every crossing before now has been processed, so brought to now a particle is
       // inside its cell (up to round-off): else its crossings would never bring it home.
+      // On near-pair lists there are no crossings: it is within delta / 2 < w of its cell.
+      const double reach = listed_ ? w : 0.0;
       for (int d = 0; d < 3; ++d) {
         const double lo = CellGrid::coord(a.cell, d) * w, x = a.r[d] + (t_now_ - a.t) * a.v[d];
-        if (!(x >= lo - slop && x <= lo + w + slop)) bad("particle outside its cell");
+        if (!(x >= lo - reach - slop && x <= lo + w + reach + slop))
+          bad("particle outside its cell");
       }
       e.cross_axis = uint8_t(axis);
       e.cross_dir = int8_t(dir);
@@ -180,6 +194,7 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     std::vector<uint32_t> heads(cells);
     for (uint32_t& h : heads) h = r.u32("cell lists");
     if (!grid_.restore(heads, part_.data(), n_)) bad("cell lists inconsistent");
+    if (listed_) read_lists(r);
     if (r.left() != 0) bad("bytes after the end");
     if (forcing_) forcing_->set_strength(strength);
     if (in_segment_) {  // as rebuild() and schedule() leave them
@@ -194,6 +209,29 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
   } catch (const codec::DecodeError& e) {
     bad(e.what());
   }
+}
+
+// The near-pair lists: rows that start at 0, never shrink and end at the entry count;
+// partners that are particles and not the row's own; the bound and reach finite, >= 0.
+void Engine::read_lists(codec::Reader& r) {
+  list_vb2_ = r.f64("near-pair lists");
+  list_gap_ = r.f64("near-pair lists");
+  if (!(list_vb2_ >= 0 && list_vb2_ < EventTree::kNever && list_gap_ >= 0 &&
+        list_gap_ < EventTree::kNever))
+    bad("near-pair list bound out of range");
+  if (r.left() / 4 < size_t(n_) + 1) bad("truncated near-pair lists");
+  std::vector<uint32_t> offsets(size_t(n_) + 1), entries;
+  for (uint32_t& v : offsets) v = r.u32("near-pair lists");
+  if (offsets[0] != 0) bad("near-pair lists inconsistent");
+  for (uint32_t k = 0; k < n_; ++k)
+    if (offsets[k + 1] < offsets[k]) bad("near-pair lists inconsistent");
+  if (r.left() / 4 < offsets[n_]) bad("truncated near-pair lists");
+  entries.resize(offsets[n_]);
+  for (uint32_t& v : entries) v = r.u32("near-pair lists");
+  for (uint32_t k = 0; k < n_; ++k)
+    for (uint32_t q = offsets[k]; q < offsets[k + 1]; ++q)
+      if (entries[q] >= n_ || entries[q] == k) bad("near-pair lists inconsistent");
+  near_.assign(std::move(offsets), std::move(entries));
 }
 
 }  // namespace grangas

@@ -35,13 +35,33 @@ void Engine::global_kick(double t, uint64_t step) {
   std::vector<double> sum_v2(blocks, 0.0), gain(blocks, 0.0);
   const uint32_t* slots = kick_slots_.data();
   const Vec3* xi = kick_xi_.data();
+  // After an interval on near-pair lists the positions drifted out of their cells: wrap them
+  // and find their cells here (moves applied after, in memory order, as refresh_cells() would).
+  const bool refresh = listed_;
+  const double l = p_.box_length;
+  std::vector<std::vector<uint64_t>> moved(refresh ? tasks : 0);
   pool_->run(tasks, [&](unsigned c) {
     const uint32_t b1 = uint32_t(uint64_t(blocks) * (c + 1) / tasks);
     for (uint32_t b = uint32_t(uint64_t(blocks) * c / tasks); b < b1; ++b) {
       double s = 0, g = 0;
-      for (uint32_t k = b * kSumBlock; k < std::min(n_, (b + 1) * kSumBlock); ++k) {
+      const uint32_t k1 = std::min(n_, (b + 1) * kSumBlock);
+      for (uint32_t k = b * kSumBlock; k < k1; ++k) {
+        // The pair slots are random in memory: fetch the xi of the particle kAhead on early.
+        constexpr uint32_t kAhead = 16;
+        if (k + kAhead < n_) {
+          const uint32_t ahead = slots[id_[k + kAhead]];
+          if (ahead != WhiteNoise::kNotKicked) __builtin_prefetch(&xi[ahead >> 1]);
+        }
         Particle& a = part_[k];
         advance(a, t);
+        if (refresh) {
+          for (int d = 0; d < 3; ++d) {
+            if (a.r[d] < 0) a.r[d] += l;
+            if (a.r[d] >= l) a.r[d] -= l;
+          }
+          const uint32_t cell = grid_.cell_of(a.r.x, a.r.y, a.r.z);
+          if (cell != a.cell) moved[c].push_back(uint64_t(k) << 32 | cell);
+        }
         s += norm2(a.v);
         const uint32_t slot = slots[id_[k]];
         if (slot == WhiteNoise::kNotKicked) continue;
@@ -53,6 +73,14 @@ void Engine::global_kick(double t, uint64_t step) {
       gain[b] = g;
     }
   });
+  for (const auto& list : moved)
+    for (uint64_t mv : list) {
+      const uint32_t k = uint32_t(mv >> 32), cell = uint32_t(mv);
+      grid_.remove(part_.data(), k, grid_.linear(part_[k].cell));
+      part_[k].cell = cell;
+      grid_.insert(part_.data(), k, grid_.linear(cell));
+    }
+  listed_ = false;
   double total_v2 = 0, total_gain = 0;
   for (uint32_t b = 0; b < blocks; ++b) total_v2 += sum_v2[b], total_gain += gain[b];
   ke_ = 0.5 * total_v2;  // the kinetic energy before the kick: drops the running round-off

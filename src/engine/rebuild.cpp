@@ -1,6 +1,7 @@
 // engine/rebuild.cpp — whole-system batches: synchronise, reorder in space, and re-predict
 // every particle (after a global kick or at the start of advance_to), split over threads.
 #include <algorithm>
+#include <cmath>
 
 #include "engine/engine.hpp"
 #include "engine/pair_time.hpp"
@@ -32,6 +33,40 @@ void Engine::sync_all(double t) {
   stats_.ke_integral += ke_ * (t - t_now_);
   t_now_ = t;
   ke_ = kinetic_energy();  // drop the round-off of the running total
+  // Between segments the state is the one of cells and crossings (what a checkpoint checks).
+  if (listed_) refresh_cells();
+  listed_ = false;
+}
+
+// After an interval on near-pair lists (synchronised): the positions, which drifted up to
+// delta / 2 out of their cells and of the box, wrapped into [0, L) and each particle moved to
+// the cell of its position, in memory order.
+void Engine::refresh_cells() {
+  const double l = p_.box_length;
+  Particle* part = part_.data();
+  for (uint32_t k = 0; k < n_; ++k) {
+    Particle& a = part[k];
+    for (int d = 0; d < 3; ++d) {
+      if (a.r[d] < 0) a.r[d] += l;
+      if (a.r[d] >= l) a.r[d] -= l;
+    }
+    const uint32_t c = grid_.cell_of(a.r.x, a.r.y, a.r.z);
+    if (c == a.cell) continue;
+    grid_.remove(part, k, grid_.linear(a.cell));
+    a.cell = c;
+    grid_.insert(part, k, grid_.linear(c));
+  }
+}
+
+// A collision made a particle faster than the lists allow: from now on they might miss a
+// pair. Synchronise at t, put the cells right and re-predict everyone (lists or cells again,
+// as rebuild() decides for the rest of the interval). Rare: the bound has list_headroom.
+void Engine::relist(double t) {
+  relist_ = false;
+  for (Particle& a : part_) advance(a, t);
+  refresh_cells();
+  listed_ = false;
+  rebuild();
 }
 
 // Sort the arrays by (cell, id): neighbours in space become neighbours in memory, which is
@@ -73,14 +108,15 @@ void Engine::reorder() {
 
 // Appends the cell lists of z-layers [z0, z1) in cell order to `order` (emptied first) and
 // sets cell_start_ of those cells relative to it; resets the events of those particles and
-// predicts their crossings.
-void Engine::flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order) {
+// returns their largest |v|^2.
+double Engine::flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order) {
   const uint32_t m = grid_.per_side(), per_layer = m * m;
   const Particle* __restrict part = part_.data();
   Event* __restrict ev = ev_.data();
   const uint32_t* heads = grid_.heads();
   uint32_t* __restrict start = cell_start_.data();
   order.clear();  // keeps its capacity: no allocation after the first rebuild
+  double vmax2 = 0;
   for (uint32_t lc = z0 * per_layer; lc < z1 * per_layer; ++lc) {
     start[lc] = uint32_t(order.size());
     for (uint32_t i = heads[lc]; i != CellGrid::kNone; i = part[i].next) {
@@ -89,9 +125,11 @@ void Engine::flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& ord
       e.stamp = 0;
       e.partner_stamp = 0;
       e.t_coll = EventTree::kNever;
-      predict_crossing(i);
+      const double v2 = norm2(part[i].v);
+      vmax2 = v2 > vmax2 ? v2 : vmax2;
     }
   }
+  return vmax2;
 }
 
 // Offers every pair of z-layer cz's forward half-stencil: a cell against itself, then
@@ -99,7 +137,7 @@ void Engine::flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& ord
 // dx = -1, 0, 1. The three cells of a row are one contiguous range of the flattened order
 // (split only at the x faces of the box, where rows wrap). Touches the events of layers cz
 // and cz + 1 only.
-template <bool kVector>
+template <bool kVector, bool kList>
 [[gnu::always_inline]] inline void Engine::offer_layer(uint32_t cz) {
   const double t = t_now_, h = horizon_;
   const uint32_t m = grid_.per_side();
@@ -133,7 +171,7 @@ template <bool kVector>
   // verdict as the scalar test. The few pairs that pass go through pair_time itself, so the
   // candidates are the scalar loop's bit for bit.
   const BatchCopy::Arrays c = batch_.arrays();
-  const double ht = h - t;
+  const double ht = h - t, near_gap = list_gap_;
   auto offer_range = [&](uint32_t a, uint32_t i, double& best, uint32_t& partner, uint32_t b0,
                          uint32_t b1, const Vec3& shift) __attribute__((always_inline)) {
     if constexpr (kVector) {
@@ -149,14 +187,28 @@ template <bool kVector>
         const v4d ux = vxb - avx, uy = vyb - avy, uz = vzb - avz;
         const v4d bb = (dx * ux + dy * uy) + dz * uz;
         const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
-        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & (lane < (long long)(b1 - b));
+        const v4l valid = lane < (long long)(b1 - b);
+        if constexpr (kList) {  // the pairs of the near-pair lists (gap < (1 + delta)^2 - 1)
+          const v4l near = (gap < near_gap) & valid;
+          if ((near[0] | near[1] | near[2] | near[3]) != 0)
+            for (int l = 0; l < 4; ++l)
+              if (near[l]) near_.add(cz, i, order[b + l]);
+        }
+        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & valid;
         if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0))
           for (int l = 0; l < 4; ++l)
             if (pass[l]) offer(i, order[b + l], shift, best, partner);
         b += 4;
       } while (b < b1);
     } else {
-      for (uint32_t b = b0; b < b1; ++b) offer(i, order[b], shift, best, partner);
+      for (uint32_t b = b0; b < b1; ++b) {
+        if constexpr (kList) {  // the vector kernels' gap, with the same operations
+          const double dx = (c.x[b] + shift.x) - c.x[a], dy = (c.y[b] + shift.y) - c.y[a],
+                       dz = (c.z[b] + shift.z) - c.z[a];
+          if (((dx * dx + dy * dy) + dz * dz) - 1.0 < near_gap) near_.add(cz, i, order[b]);
+        }
+        offer(i, order[b], shift, best, partner);
+      }
     }
   };
   const double l = p_.box_length;
@@ -214,27 +266,60 @@ template <bool kVector>
 
 // The three instances of offer_layer, chosen once per engine (select_kernels()): the vector
 // one compiled for AVX2 and for the x86-64 baseline (SSE2), and the plain scalar loop.
+// ([1]: also making the near-pair lists).
 __attribute__((target("avx2"))) void Engine::offer_layer_avx2(uint32_t cz) {
-  offer_layer<true>(cz);
+  offer_layer<true, false>(cz);
+}
+__attribute__((target("avx2"))) void Engine::offer_layer_avx2_list(uint32_t cz) {
+  offer_layer<true, true>(cz);
 }
 void Engine::offer_layer_sse2(uint32_t cz) {
-  offer_layer<true>(cz);
+  offer_layer<true, false>(cz);
+}
+void Engine::offer_layer_sse2_list(uint32_t cz) {
+  offer_layer<true, true>(cz);
 }
 void Engine::offer_layer_scalar(uint32_t cz) {
-  offer_layer<false>(cz);
+  offer_layer<false, false>(cz);
+}
+void Engine::offer_layer_scalar_list(uint32_t cz) {
+  offer_layer<false, true>(cz);
 }
 
 void Engine::select_kernels() {
-  offer_layer_ = p_.simd == EngineParams::Simd::Scalar ? &Engine::offer_layer_scalar
-                 : p_.simd == EngineParams::Simd::Baseline || !__builtin_cpu_supports("avx2")
-                     ? &Engine::offer_layer_sse2
-                     : &Engine::offer_layer_avx2;
+  using K = void (Engine::*)(uint32_t);
+  const K k[3][2] = {{&Engine::offer_layer_scalar, &Engine::offer_layer_scalar_list},
+                     {&Engine::offer_layer_sse2, &Engine::offer_layer_sse2_list},
+                     {&Engine::offer_layer_avx2, &Engine::offer_layer_avx2_list}};
+  const int pick = p_.simd == EngineParams::Simd::Scalar                                        ? 0
+                   : p_.simd == EngineParams::Simd::Baseline || !__builtin_cpu_supports("avx2") ? 1
+                                                                                                : 2;
+  offer_layer_[0] = k[pick][0];
+  offer_layer_[1] = k[pick][1];
 }
 
 const char* Engine::kernel_name() const {
-  return offer_layer_ == &Engine::offer_layer_scalar ? "scalar"
-         : offer_layer_ == &Engine::offer_layer_sse2 ? "sse2"
-                                                     : "avx2";
+  return offer_layer_[0] == &Engine::offer_layer_scalar ? "scalar"
+         : offer_layer_[0] == &Engine::offer_layer_sse2 ? "sse2"
+                                                        : "avx2";
+}
+
+// Whether the interval from now to the horizon runs on near-pair lists: with global kicks,
+// if the reach the fastest particle (|v|^2 = vmax2) needs, with list_headroom, fits in the
+// cells (pairs within 1 + delta are then in neighbouring cells: the batch finds them all).
+void Engine::choose_lists(double vmax2) {
+  listed_ = false;
+  const double ht = horizon_ - t_now_;
+  if (!(p_.list_skin > 0 && forcing_ && forcing_->global() && ht > 0 && ht < EventTree::kNever))
+    return;
+  const double vb = p_.list_headroom * std::sqrt(vmax2);
+  const double delta = 2.0 * vb * ht;                      // the reach of any pair at speeds <= vb
+  const double room = (grid_.width() - 1.0) * (1 - 1e-9);  // cells round off at 1e-16
+  if (!(delta <= room)) return;
+  listed_ = true;
+  list_vb2_ = vb * vb;
+  const double reach = 1.0 + delta * (1 + 1e-9) + 1e-12;  // no pair at exactly the bound lost
+  list_gap_ = reach * reach - 1.0;
 }
 
 // Re-predict every particle from the synchronised state; each pair of neighbouring cells is
@@ -255,12 +340,14 @@ void Engine::rebuild() {
   chunk_order_.resize(chunks);
   kick_slots_.reserve(n_);  // at once, not by doubling, after release_scratch()
   std::vector<uint32_t> count(chunks + 1, 0);
+  chunk_vmax2_.assign(chunks, 0.0);
   pool_->run(chunks, [&](unsigned c) {
     std::vector<uint32_t>& out = c ? chunk_order_[c] : kick_slots_;
-    flatten_layers(layer0(c), layer0(c + 1), out);
+    chunk_vmax2_[c] = flatten_layers(layer0(c), layer0(c + 1), out);
     count[c + 1] = uint32_t(out.size());
   });
   for (uint32_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
+  choose_lists(*std::max_element(chunk_vmax2_.begin(), chunk_vmax2_.end()));
   kick_slots_.resize(n_);
   cell_start_[cells] = n_;
   batch_.resize(n_);
@@ -271,16 +358,29 @@ void Engine::rebuild() {
       for (uint32_t lc = layer0(c) * m * m; lc < layer0(c + 1) * m * m; ++lc)
         cell_start_[lc] += base;
     }
-    // The kernels' copy; drifted to t_now_ (a no-op: the state is synchronised).
+    // The kernels' copy; drifted to t_now_ (a no-op: the state is synchronised). And the
+    // crossings: none on lists.
     for (uint32_t k = base; k < count[c + 1]; ++k) {
-      const Particle& a = part_[kick_slots_[k]];
+      const uint32_t i = kick_slots_[k];
+      const Particle& a = part_[i];
       batch_.set(k, a.r + (t_now_ - a.t) * a.v, a.v, a.cell);
+      if (listed_) {
+        Event& e = ev_[i];
+        e.t_cross = EventTree::kNever;
+        e.cross_axis = 0;
+        e.cross_dir = 1;
+      } else {
+        predict_crossing(i);
+      }
     }
   });
+  const auto offer = offer_layer_[listed_];
+  if (listed_) near_.prepare(m);
   pool_->run(chunks, [&](unsigned c) {
-    for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (this->*offer_layer_)(z);
+    for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (this->*offer)(z);
   });
-  pool_->run(chunks, [&](unsigned c) { (this->*offer_layer_)(layer0(c + 1) - 1); });
+  pool_->run(chunks, [&](unsigned c) { (this->*offer)(layer0(c + 1) - 1); });
+  if (listed_) near_.build(n_);
   // Calendar leaves and the tree's first level in parallel (groups of four leaves).
   tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
   const uint32_t groups = tree_.groups();

@@ -21,6 +21,9 @@ struct StateCase {
   bool forced = true;
   double reorder_interval = 0;
   double e = 0.6;
+  double interval = 0.02;  // between kicks when all are kicked
+  double headroom = 1.1;   // EngineParams::list_headroom
+  bool listed = false;     // every interval must run on near-pair lists (no crossings)
 };
 
 EngineParams params(const StateCase& c) {
@@ -31,7 +34,8 @@ EngineParams params(const StateCase& c) {
   p.collapse_window = 1e-12;
   p.reorder_interval = c.reorder_interval;
   p.interrupt_every = 32;
-  if (c.forced) p.forcing = WhiteNoiseParams{0.3, 0.02 * c.kicked / c.n, c.kicked, 5};
+  if (c.forced) p.forcing = WhiteNoiseParams{0.3, c.interval * c.kicked / c.n, c.kicked, 5};
+  p.list_headroom = c.headroom;
   return p;
 }
 
@@ -85,12 +89,20 @@ void check_interrupted_equals_uninterrupted(const StateCase& c) {
   EXPECT_EQ(0, std::memcmp(sa.pos.data(), sb.pos.data(), sa.pos.size() * sizeof(Vec3)));
   EXPECT_EQ(0, std::memcmp(sa.vel.data(), sb.vel.data(), sa.vel.size() * sizeof(Vec3)));
   EXPECT_TRUE(same_stats(a.stats(), b.stats()));
+  if (c.listed) EXPECT_EQ(a.stats().cell_crossings, 0u);
   EXPECT_EQ(a.kick_step(), b.kick_step());
   EXPECT_EQ(a.save_state(), b.save_state());
 }
 
 TEST(EngineState, InterruptedGlobalKicksBitForBit) {
   check_interrupted_equals_uninterrupted({});
+}
+// Interrupted mid-interval on near-pair lists: the lists are state (saved and checked), and
+// so are positions that have drifted out of their cells. Headroom 1: lists also re-made
+// mid-interval (one batch per kick and per call otherwise).
+TEST(EngineState, InterruptedOnNearListsBitForBit) {
+  check_interrupted_equals_uninterrupted({.interval = 0.004, .listed = true});
+  check_interrupted_equals_uninterrupted({.interval = 0.004, .headroom = 1.0});
 }
 TEST(EngineState, InterruptedFewKicksBitForBit) {
   check_interrupted_equals_uninterrupted({.kicked = 10});
@@ -209,6 +221,33 @@ TEST(EngineState, DamagedStateIsRefusedNotACrash) {
   }
   EXPECT_GT(refused, 100);  // every truncation and every broken index or link is refused
   EXPECT_THROW(Engine(p, std::string_view("short")), std::invalid_argument);
+}
+
+// The same for a state saved mid-interval on near-pair lists, damaged in its last third
+// (the lists, the cell heads and the last particles): refused or some engine, never a crash.
+TEST(EngineState, DamagedListedStateIsRefusedNotACrash) {
+  const StateCase c{.n = 60, .kicked = 60, .interval = 0.004};
+  const EngineParams p = params(c);
+  Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; });
+  ASSERT_EQ(e.stats().cell_crossings, 0u);  // on lists
+  const std::string good = e.save_state();
+  std::mt19937_64 rng(10);
+  int refused = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::string bad = good;
+    const size_t at = good.size() - 1 - rng() % (good.size() / 3);
+    bad[at] = char(bad[at] ^ (1u << (rng() % 8)));
+    if (trial % 4 == 0) bad.resize(good.size() - 1 - rng() % (good.size() / 3));
+    try {
+      Engine f(p, bad);
+      f.advance_to(0.6);
+    } catch (const std::invalid_argument&) {
+      ++refused;
+    } catch (const CollapseError&) {
+    }
+  }
+  EXPECT_GT(refused, 100);
 }
 
 // A million kick events within the collapse window are no collapse (issue 13 item 3): only

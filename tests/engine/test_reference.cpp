@@ -16,7 +16,13 @@ struct Case {
   double nu, e, t_end;
   int kicked;  // 0 = no forcing
   double tc = 0;  // TC model contact time (0 = off)
+  double kick_interval = 0.05;
+  // Near-pair lists (engine/near_list.hpp): 0 = as the defaults fall; kOnLists = every
+  // interval must run on them (no crossings); kRelists = headroom 1, so that collisions
+  // that make the fastest particle faster re-make the lists mid-interval (counted).
+  int lists = 0;
 };
+constexpr int kOnLists = 1, kRelists = 2;
 
 // Round-off (1e-16) grows by chaos at a few e-folds per collision time; over the short runs
 // below (about two collisions per particle) it stays far below these bounds.
@@ -56,7 +62,7 @@ void compare(const Case& c, int calls = 4) {
   auto pos = lattice_positions(c.n, box);
   auto vel = maxwellian_velocities(c.n, 1.0, 11);
   std::optional<WhiteNoiseParams> forcing;
-  if (c.kicked) forcing = WhiteNoiseParams{0.5, 0.05, uint32_t(c.kicked), 5};
+  if (c.kicked) forcing = WhiteNoiseParams{0.5, c.kick_interval, uint32_t(c.kicked), 5};
   testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing, c.tc);
   // One call: the reference has no boundaries, so the fast engine's calls must not matter
   // (the TC memory holds absolute times and outlives advance_to()).
@@ -76,6 +82,7 @@ void compare(const Case& c, int calls = 4) {
       p.threads = threads;
       p.simd = simd;
       p.tc_time = c.tc;
+      if (c.lists == kRelists) p.list_headroom = 1.0;
       Engine fast(p, pos, vel);
       ASSERT_EQ(fast.threads(), threads);
       std::vector<CollisionRecord> log;
@@ -85,6 +92,10 @@ void compare(const Case& c, int calls = 4) {
       if (c.tc > 0) {
         EXPECT_GT(fast.stats().tc_elastic, 0u);
       }
+      const EngineStats& st = fast.stats();
+      if (c.lists == kOnLists) EXPECT_EQ(st.cell_crossings, 0u) << "an interval ran on cells";
+      // One batch per kick and per call; more are the re-made lists.
+      if (c.lists == kRelists) EXPECT_GT(st.rebuilds, st.kick_events + calls + 3);
       compare_logs(c, box, fast, log, ref);
     }
 }
@@ -103,6 +114,42 @@ TEST(ReferenceEngine, GlobalKicksSameEvents) {
 TEST(ReferenceEngine, GlobalKicksSmallBoxesSameEvents) {
   compare({21, 0.214, 0.5, 3.0, 20});
   compare({63, 0.214, 0.5, 2.0, 62});
+}
+// Kicks every 0.01 (~0.05 collision times): every interval runs on near-pair lists, with
+// positions drifting out of their cells and the box between kicks.
+TEST(ReferenceEngine, NearListsSameEvents) {
+  compare({.n = 128,
+           .nu = 0.214,
+           .e = 0.5,
+           .t_end = 1.5,
+           .kicked = 128,
+           .kick_interval = 0.01,
+           .lists = kOnLists});
+  compare({.n = 21,
+           .nu = 0.214,
+           .e = 0.5,
+           .t_end = 3.0,
+           .kicked = 20,
+           .kick_interval = 0.01,
+           .lists = kOnLists});
+  compare({.n = 250,
+           .nu = 0.3,
+           .e = 0.2,
+           .t_end = 1.0,
+           .kicked = 250,
+           .kick_interval = 0.005,
+           .lists = kOnLists});
+}
+// Headroom 1: the lists hold only up to the fastest speed at the kick, and collisions that
+// pass it re-make them at once (and the rest of such an interval may run on cells).
+TEST(ReferenceEngine, NearListsRemadeMidIntervalSameEvents) {
+  compare({.n = 128,
+           .nu = 0.214,
+           .e = 0.9,
+           .t_end = 1.5,
+           .kicked = 128,
+           .kick_interval = 0.01,
+           .lists = kRelists});
 }
 TEST(ReferenceEngine, FewKicksSameEvents) {
   compare({100, 0.1, 0.3, 3.0, 6});

@@ -21,7 +21,13 @@ struct Result {
 
 using Simd = EngineParams::Simd;
 
-EngineParams params(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd::Auto) {
+// Heated: kicks every `interval`; skin 0 = cells and crossings always (no near-pair lists).
+struct Heating {
+  double interval = 0.02, skin = 0.0;
+};
+
+EngineParams params(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd::Auto,
+                    Heating h = {}) {
   EngineParams p;
   p.box_length = std::cbrt(n * M_PI / 6 / 0.214);
   p.restitution = e;
@@ -29,14 +35,16 @@ EngineParams params(uint32_t n, double e, bool heated, unsigned threads, Simd si
   p.collapse_window = 1e-9;
   p.reorder_every = 3;  // the spatial reorder runs between rebuilds too
   p.reorder_interval = heated ? 0.0 : 0.3;
-  if (heated) p.forcing = WhiteNoiseParams{1.0, 0.02, n, 7};
+  if (heated) p.forcing = WhiteNoiseParams{1.0, h.interval, n, 7};
+  p.list_skin = h.skin;
   p.threads = threads;
   p.simd = simd;
   return p;
 }
 
-Result run(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd::Auto) {
-  const EngineParams p = params(n, e, heated, threads, simd);
+Result run(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd::Auto,
+           Heating h = {}) {
+  const EngineParams p = params(n, e, heated, threads, simd, h);
   Engine eng(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 3));
   EXPECT_EQ(eng.threads(), threads);
   Result r;
@@ -75,6 +83,19 @@ TEST(EngineThreads, HeatedSameTrajectoryForAnyThreadCount) {
   // The pair kernels of the batch: vector (AVX2 here if the CPU has it), SSE2, scalar.
   expect_same(one, run(3000, 0.5, true, 2, Simd::Scalar));
   expect_same(one, run(3000, 0.5, true, 1, Simd::Baseline));
+}
+
+// The same on near-pair lists (kicks every 0.004, the default skin): the lists are made by
+// the batch's threads and kernels, so their order must not depend on either.
+TEST(EngineThreads, HeatedOnNearListsSameTrajectoryForAnyThreadCount) {
+  const Heating h{.interval = 0.004, .skin = EngineParams{}.list_skin};
+  const Result one = run(3000, 0.5, true, 1, Simd::Auto, h);
+  ASSERT_EQ(one.stats.cell_crossings, 0u) << "every interval must run on the lists";
+  ASSERT_GT(one.log.size(), 3000u);
+  expect_same(one, run(3000, 0.5, true, 2, Simd::Auto, h));
+  expect_same(one, run(3000, 0.5, true, 3, Simd::Auto, h));
+  expect_same(one, run(3000, 0.5, true, 2, Simd::Scalar, h));
+  expect_same(one, run(3000, 0.5, true, 1, Simd::Baseline, h));
 }
 
 TEST(EngineThreads, ElasticSameTrajectoryForAnyThreadCount) {
