@@ -53,6 +53,8 @@ Engine& Engine::operator=(Engine&&) noexcept = default;
 void Engine::setup() {
   if ((p_.interrupt_every & (p_.interrupt_every - 1)) != 0 || p_.interrupt_every == 0)
     throw std::invalid_argument("Engine: interrupt_every must be a power of two");
+  if (!(p_.list_skin >= 0) || !(p_.list_headroom >= 1))
+    throw std::invalid_argument("Engine: list_skin must be >= 0 and list_headroom >= 1");
   const double l = p_.box_length;
   const double density = n_ / (l * l * l);
   // Cells hold ~cell_occupancy particles, but are never below sigma nor fewer than 3 a side.
