@@ -188,16 +188,20 @@ template <bool kVector, bool kList>
         const v4d bb = (dx * ux + dy * uy) + dz * uz;
         const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
         const v4l valid = lane < (long long)(b1 - b);
-        if constexpr (kList) {  // the pairs of the near-pair lists (gap < (1 + delta)^2 - 1)
+        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & valid;
+        if constexpr (kList) {  // and the pairs of the near-pair lists (gap < (1 + delta)^2 - 1)
           const v4l near = (gap < near_gap) & valid;
-          if ((near[0] | near[1] | near[2] | near[3]) != 0)
+          const v4l any = near | pass;  // one test for both (most steps have neither)
+          if ((any[0] | any[1] | any[2] | any[3]) != 0) {
             for (int l = 0; l < 4; ++l)
               if (near[l]) near_.add(cz, i, order[b + l]);
-        }
-        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & valid;
-        if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0))
+            for (int l = 0; l < 4; ++l)
+              if (pass[l]) offer(i, order[b + l], shift, best, partner);
+          }
+        } else if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0)) {
           for (int l = 0; l < 4; ++l)
             if (pass[l]) offer(i, order[b + l], shift, best, partner);
+        }
         b += 4;
       } while (b < b1);
     } else {

@@ -140,6 +140,12 @@ TEST(ReferenceEngine, NearListsSameEvents) {
            .kick_interval = 0.005,
            .lists = kOnLists});
 }
+// e = 0.1 with the TC model (t_c = 0.002) on lists: elastic contacts within t_c and
+// near-collapse recollisions ~1e-11 apart must be found on the lists as on cells.
+TEST(ReferenceEngine, NearListsTcModelSameEvents) {
+  compare({.n = 128, .nu = 0.214, .e = 0.1, .t_end = 1.2, .kicked = 128, .tc = 0.002,
+           .kick_interval = 0.01, .lists = kOnLists});
+}
 // Headroom 1: the lists hold only up to the fastest speed at the kick, and collisions that
 // pass it re-make them at once (and the rest of such an interval may run on cells).
 TEST(ReferenceEngine, NearListsRemadeMidIntervalSameEvents) {
