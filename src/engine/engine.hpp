@@ -8,6 +8,9 @@
 // with stamps that invalidate stale partners lazily; delayed particle states; a tournament
 // tree calendar; arrays reordered in space; and a prediction horizon: when every particle is
 // re-predicted at the next global kick or stop anyway, events beyond it are never computed.
+// Between global kicks the event loop runs on near-pair lists made by the batch when the
+// fastest particle cannot carry a pair across their skin before the next kick
+// (engine/near_list.hpp): no cell scans and no crossings.
 // Between completed advance_to() calls the state is synchronised: all particles at time().
 // advance_to() can also be interrupted (a predicate checked every few thousand events) and
 // leaves the state untouched; save_state() serialises the whole unsynchronised state, and an
@@ -105,7 +108,9 @@ class Engine {
   Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
          double start_time = 0, uint64_t kick_step = 0);
   // The engine that save_state() wrote, continuing bit for bit (p: the same parameters, but
-  // F is taken from the state). Throws std::invalid_argument if the bytes are not such a state.
+  // F and the near-pair list parameters are taken from the state; a version-2 state, written
+  // before the lists, runs without them). Throws std::invalid_argument if the bytes are not
+  // such a state.
   Engine(const EngineParams& p, std::string_view state);
   ~Engine();  // out of line, as the moves: KickAhead is complete only in the engine's files
   Engine(Engine&&) noexcept;

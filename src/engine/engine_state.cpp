@@ -80,6 +80,8 @@ void Engine::write_state(W& w) const {
   w.u32(kVersion);
   w.u32(n_);
   w.u32(grid_.per_side());
+  w.f64(p_.list_skin);  // v3: the lists' parameters (the skin sets the cells), as run
+  w.f64(p_.list_headroom);
   for (double v :
        {t_now_, ke_, next_kick_, stop_, target_, segment_t0_, collapse_t0_, noise_strength()})
     w.f64(v);
@@ -125,7 +127,15 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     // Bound N by the bytes present before allocating anything (each particle is > 100 bytes).
     if (n_ < 2 || n_ > r.left() / 100) bad("particle count out of range");
     const uint32_t m = r.u32("cells per side");
-    if (version < 3) p_.list_skin = 0;  // its cells were those of no lists
+    if (version >= 3) {  // the state's own: a state resumed from version 2 keeps its cells
+      p_.list_skin = r.f64("near-pair list parameters");
+      p_.list_headroom = r.f64("near-pair list parameters");
+      if (!(p_.list_skin >= 0 && p_.list_skin < 1e6 && p_.list_headroom >= 1 &&
+            p_.list_headroom < 1e6))
+        bad("near-pair list parameters out of range");
+    } else {
+      p_.list_skin = 0;  // its cells were those of no lists
+    }
     setup();
     if (m != grid_.per_side()) bad("cell grid of other parameters");
     for (double* v : {&t_now_, &ke_, &next_kick_, &stop_, &target_, &segment_t0_, &collapse_t0_})

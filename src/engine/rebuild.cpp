@@ -384,7 +384,24 @@ void Engine::rebuild() {
     for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (this->*offer)(z);
   });
   pool_->run(chunks, [&](unsigned c) { (this->*offer)(layer0(c + 1) - 1); });
-  if (listed_) near_.build(n_);
+  if (listed_) {  // the rows from the layers' pairs, with the offers' two phases per chunk
+    near_.reset(n_);
+    auto layers = [&](auto step, bool last) {
+      pool_->run(chunks, [&](unsigned c) {
+        if (last) return (near_.*step)(layer0(c + 1) - 1);
+        for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (near_.*step)(z);
+      });
+    };
+    layers(&NearList::count_layer, false);
+    layers(&NearList::count_layer, true);
+    near_.offsets_from_counts(n_);
+    layers(&NearList::fill_layer, false);
+    layers(&NearList::fill_layer, true);
+    pool_->run(chunks, [&](unsigned c) {
+      near_.sort_rows(uint32_t(uint64_t(n_) * c / chunks),
+                      uint32_t(uint64_t(n_) * (c + 1) / chunks));
+    });
+  }
   // Calendar leaves and the tree's first level in parallel (groups of four leaves).
   tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
   const uint32_t groups = tree_.groups();

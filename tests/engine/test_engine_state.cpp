@@ -223,6 +223,35 @@ TEST(EngineState, DamagedStateIsRefusedNotACrash) {
   EXPECT_THROW(Engine(p, std::string_view("short")), std::invalid_argument);
 }
 
+// A version-2 state (written before the near-pair lists: no list parameters, no list flag)
+// resumes on its own cells without lists, whatever the parameters say, bit for bit; and
+// the version-3 state it saves again keeps those cells (it once said "cell grid of other
+// parameters"). Made here from a list-free version-3 state by cutting those fields out.
+TEST(EngineState, Version2StateResumesWithoutLists) {
+  StateCase c{.interval = 0.004};
+  EngineParams old_p = params(c);
+  old_p.list_skin = 0;
+  const auto pos = lattice_positions(c.n, old_p.box_length);
+  const auto vel = maxwellian_velocities(c.n, 1.0, 3);
+  Engine a(old_p, pos, vel);
+  a.advance_to(1.0);
+  Engine b(old_p, pos, vel);
+  ASSERT_FALSE(b.advance_to(1.0, [n = 0]() mutable { return ++n == 40; }));
+  const std::string v3 = b.save_state();
+  // u32 magic, version, N, M | f64 skin, headroom | 8 f64, 3 u64, u32 | in-segment | listed
+  std::string v2 = v3.substr(0, 4) + std::string("\x02\0\0\0", 4) + v3.substr(8, 8) +
+                   v3.substr(32, 96) + v3.substr(132);
+  ASSERT_EQ(v3.substr(4, 4), std::string("\x03\0\0\0", 4));
+  const EngineParams new_p = params(c);  // the default skin: cells of another width
+  ASSERT_GT(new_p.list_skin, 0);
+  Engine r(new_p, v2);
+  EXPECT_FALSE(r.advance_to(1.0, [n = 0]() mutable { return ++n == 30; }));
+  Engine r3(new_p, r.save_state());  // the version-3 state of a version-2 run
+  EXPECT_TRUE(r3.advance_to(1.0));
+  EXPECT_EQ(r3.save_state(), a.save_state());
+  EXPECT_GT(r3.stats().cell_crossings, 0u);  // on cells, as the run that wrote it
+}
+
 // The same for a state saved mid-interval on near-pair lists, damaged in its last third
 // (the lists, the cell heads and the last particles): refused or some engine, never a crash.
 TEST(EngineState, DamagedListedStateIsRefusedNotACrash) {
