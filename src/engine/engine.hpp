@@ -56,6 +56,7 @@ struct EngineParams {
   // Wanted mean particles per cell (cells never below sigma); 0 = auto. Measured best at
   // nu = 21.4 %, N = 477,500 (docs/performance.md): 0.6 when global kicks re-predict everyone
   // every 0.1 collision times (fewer cells, cheaper batches), 0.45 otherwise (fewer pair checks).
+  // With global kicks the cells are also at least 1 + list_skin wide (0.9 per cell at 21.4 %).
   double cell_occupancy = 0;
   // Near-pair lists with global kicks (engine/near_list.hpp): cells are made at least
   // 1 + list_skin wide, and an interval whose fastest particle times list_headroom crosses
