@@ -180,27 +180,38 @@ template <bool kVector, bool kList>
       const v4l lane = {0, 1, 2, 3};
       uint32_t b = b0;
       do {
-        v4d xb, yb, zb, vxb, vyb, vzb;
+        v4d xb, yb, zb;
         load4(xb, c.x + b), load4(yb, c.y + b), load4(zb, c.z + b);
-        load4(vxb, c.vx + b), load4(vyb, c.vy + b), load4(vzb, c.vz + b);
         const v4d dx = (xb + shift.x) - ax, dy = (yb + shift.y) - ay, dz = (zb + shift.z) - az;
-        const v4d ux = vxb - avx, uy = vyb - avy, uz = vzb - avz;
-        const v4d bb = (dx * ux + dy * uy) + dz * uz;
         const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
         const v4l valid = lane < (long long)(b1 - b);
-        const v4l pass = (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & valid;
-        if constexpr (kList) {  // and the pairs of the near-pair lists (gap < (1 + delta)^2 - 1)
+        // The approach test: pair_time's prune, from the velocities.
+        auto passing = [&](const v4l& among) __attribute__((always_inline)) {
+          v4d vxb, vyb, vzb;
+          load4(vxb, c.vx + b), load4(vyb, c.vy + b), load4(vzb, c.vz + b);
+          const v4d ux = vxb - avx, uy = vyb - avy, uz = vzb - avz;
+          const v4d bb = (dx * ux + dy * uy) + dz * uz;
+          return (bb < 0.0) & (gap <= (-2.0 * bb) * ht) & among;
+        };
+        if constexpr (kList) {
+          // The pairs of the near-pair lists (gap < (1 + delta)^2 - 1). Only they can collide
+          // before the horizon (1 + delta > 1 + 2 v_max (h - t) by the headroom), so the
+          // approach test is made for them only: the pairs it drops, pair_time would give
+          // kNever. Most steps have none.
           const v4l near = (gap < near_gap) & valid;
-          const v4l any = near | pass;  // one test for both (most steps have neither)
-          if ((any[0] | any[1] | any[2] | any[3]) != 0) {
+          if ((near[0] | near[1] | near[2] | near[3]) != 0) {
             for (int l = 0; l < 4; ++l)
               if (near[l]) near_.add(cz, i, order[b + l]);
+            const v4l pass = passing(near);
+            if ((pass[0] | pass[1] | pass[2] | pass[3]) != 0)
+              for (int l = 0; l < 4; ++l)
+                if (pass[l]) offer(i, order[b + l], shift, best, partner);
+          }
+        } else {
+          const v4l pass = passing(valid);
+          if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0))
             for (int l = 0; l < 4; ++l)
               if (pass[l]) offer(i, order[b + l], shift, best, partner);
-          }
-        } else if (__builtin_expect((pass[0] | pass[1] | pass[2] | pass[3]) != 0, 0)) {
-          for (int l = 0; l < 4; ++l)
-            if (pass[l]) offer(i, order[b + l], shift, best, partner);
         }
         b += 4;
       } while (b < b1);
@@ -209,7 +220,8 @@ template <bool kVector, bool kList>
         if constexpr (kList) {  // the vector kernels' gap, with the same operations
           const double dx = (c.x[b] + shift.x) - c.x[a], dy = (c.y[b] + shift.y) - c.y[a],
                        dz = (c.z[b] + shift.z) - c.z[a];
-          if (((dx * dx + dy * dy) + dz * dz) - 1.0 < near_gap) near_.add(cz, i, order[b]);
+          if (!(((dx * dx + dy * dy) + dz * dz) - 1.0 < near_gap)) continue;
+          near_.add(cz, i, order[b]);
         }
         offer(i, order[b], shift, best, partner);
       }
