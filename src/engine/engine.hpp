@@ -179,15 +179,18 @@ class Engine {
   // prediction (predict.cpp)
   void predict_cells(uint32_t i, int axis, int dir, uint32_t skip);  // dir 0: all 27 cells
   void predict_crossing(uint32_t i);
-  void predict_list(uint32_t i, uint32_t skip);  // against the near-pair list only
   void schedule(uint32_t i);
   // batches (rebuild.cpp)
   void sync_all(double t);
-  void refresh_cells();   // after a listed interval: positions into [0, L), cells from them
-  void relist(double t);  // a speed passed the lists' bound: synchronise and re-predict all
+
   void rebuild();
   double flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order);
+  // near-pair lists (near_lists.cpp)
   void choose_lists(double vmax2);
+  void build_lists(uint32_t chunks);
+  void refresh_cells();   // after a listed interval: positions into [0, L), cells from them
+  void relist(double t);  // a speed passed the lists' bound: synchronise and re-predict all
+  void predict_list(uint32_t i, uint32_t skip);  // against the near-pair list only
   template <bool kVector, bool kList>
   void offer_layer(uint32_t cz);
   void offer_layer_avx2(uint32_t cz);

@@ -100,40 +100,6 @@ void Engine::predict_cells(uint32_t i, int axis, int dir, uint32_t skip) {
   }
 }
 
-// predict_cells for an interval run on near-pair lists: the partners are i's list, in its
-// order. Positions are not wrapped during such an interval (there are no crossings), so the
-// periodic image of each partner is the nearest one: list partners are < 2 sigma apart.
-void Engine::predict_list(uint32_t i, uint32_t skip) {
-  const Particle* __restrict part = part_.data();
-  const Particle a = part[i];
-  Event& e = ev_[i];
-  double best = EventTree::kNever;
-  uint32_t partner = CellGrid::kNone;
-  const double t = t_now_, h = horizon_, l = p_.box_length, half = 0.5 * l;
-  const uint32_t *p0 = near_.begin(i), *p1 = near_.end(i);
-  for (const uint32_t* p = p0; p != p1; ++p) __builtin_prefetch(&part[*p]);
-  for (const uint32_t* p = p0; p != p1; ++p) {
-    const uint32_t j = *p;
-    if (j == skip) continue;
-    const Particle& b = part[j];
-    Vec3 shift;
-    for (int k = 0; k < 3; ++k) {
-      const double d = b.r[k] - a.r[k];
-      shift[k] = d > half ? -l : (d < -half ? l : 0.0);
-    }
-    const double tc = detail::pair_time(a, b, shift, t, best < h ? best : h);
-    if (tc < best) {
-      best = tc;
-      partner = j;
-    }
-  }
-  e.t_coll = best;
-  if (partner != CellGrid::kNone) {
-    e.partner = partner;
-    e.partner_stamp = ev_[partner].stamp;
-  }
-}
-
 // Branch-free over the signs of v (unpredictable); the result is that of testing the axes in
 // order 0, 1, 2 and keeping the first strictly earliest wall. A wall farther than the particle
 // goes before the horizon (with a margin far above the round-off of x) cannot be crossed before

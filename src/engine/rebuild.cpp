@@ -38,37 +38,6 @@ void Engine::sync_all(double t) {
   listed_ = false;
 }
 
-// After an interval on near-pair lists (synchronised): the positions, which drifted up to
-// delta / 2 out of their cells and of the box, wrapped into [0, L) and each particle moved to
-// the cell of its position, in memory order.
-void Engine::refresh_cells() {
-  const double l = p_.box_length;
-  Particle* part = part_.data();
-  for (uint32_t k = 0; k < n_; ++k) {
-    Particle& a = part[k];
-    for (int d = 0; d < 3; ++d) {
-      if (a.r[d] < 0) a.r[d] += l;
-      if (a.r[d] >= l) a.r[d] -= l;
-    }
-    const uint32_t c = grid_.cell_of(a.r.x, a.r.y, a.r.z);
-    if (c == a.cell) continue;
-    grid_.remove(part, k, grid_.linear(a.cell));
-    a.cell = c;
-    grid_.insert(part, k, grid_.linear(c));
-  }
-}
-
-// A collision made a particle faster than the lists allow: from now on they might miss a
-// pair. Synchronise at t, put the cells right and re-predict everyone (lists or cells again,
-// as rebuild() decides for the rest of the interval). Rare: the bound has list_headroom.
-void Engine::relist(double t) {
-  relist_ = false;
-  for (Particle& a : part_) advance(a, t);
-  refresh_cells();
-  listed_ = false;
-  rebuild();
-}
-
 // Sort the arrays by (cell, id): neighbours in space become neighbours in memory, which is
 // what bounds the speed at large N (memory latency). The order depends on the state alone.
 void Engine::reorder() {
@@ -320,24 +289,6 @@ const char* Engine::kernel_name() const {
                                                         : "avx2";
 }
 
-// Whether the interval from now to the horizon runs on near-pair lists: with global kicks,
-// if the reach the fastest particle (|v|^2 = vmax2) needs, with list_headroom, fits in the
-// cells (pairs within 1 + delta are then in neighbouring cells: the batch finds them all).
-void Engine::choose_lists(double vmax2) {
-  listed_ = false;
-  const double ht = horizon_ - t_now_;
-  if (!(p_.list_skin > 0 && forcing_ && forcing_->global() && ht > 0 && ht < EventTree::kNever))
-    return;
-  const double vb = p_.list_headroom * std::sqrt(vmax2);
-  const double delta = 2.0 * vb * ht;                      // the reach of any pair at speeds <= vb
-  const double room = (grid_.width() - 1.0) * (1 - 1e-9);  // cells round off at 1e-16
-  if (!(delta <= room)) return;
-  listed_ = true;
-  list_vb2_ = vb * vb;
-  const double reach = 1.0 + delta * (1 + 1e-9) + 1e-12;  // no pair at exactly the bound lost
-  list_gap_ = reach * reach - 1.0;
-}
-
 // Re-predict every particle from the synchronised state; each pair of neighbouring cells is
 // visited once and its time offered to both particles. The z-layers are split into one
 // contiguous chunk of >= 2 layers per thread. Layer z writes the events of layers z and
@@ -396,24 +347,7 @@ void Engine::rebuild() {
     for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (this->*offer)(z);
   });
   pool_->run(chunks, [&](unsigned c) { (this->*offer)(layer0(c + 1) - 1); });
-  if (listed_) {  // the rows from the layers' pairs, with the offers' two phases per chunk
-    near_.reset(n_);
-    auto layers = [&](auto step, bool last) {
-      pool_->run(chunks, [&](unsigned c) {
-        if (last) return (near_.*step)(layer0(c + 1) - 1);
-        for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (near_.*step)(z);
-      });
-    };
-    layers(&NearList::count_layer, false);
-    layers(&NearList::count_layer, true);
-    near_.offsets_from_counts(n_);
-    layers(&NearList::fill_layer, false);
-    layers(&NearList::fill_layer, true);
-    pool_->run(chunks, [&](unsigned c) {
-      near_.sort_rows(uint32_t(uint64_t(n_) * c / chunks),
-                      uint32_t(uint64_t(n_) * (c + 1) / chunks));
-    });
-  }
+  if (listed_) build_lists(chunks);
   // Calendar leaves and the tree's first level in parallel (groups of four leaves).
   tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
   const uint32_t groups = tree_.groups();

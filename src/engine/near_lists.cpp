@@ -1,0 +1,116 @@
+// engine/near_lists.cpp — intervals run on near-pair lists (engine/near_list.hpp): whether
+// an interval can, the rows the batch found, predicting against them, and the way back to
+// cells (re-binning after the interval, re-making everything when a speed passes the bound).
+#include <cmath>
+
+#include "engine/engine.hpp"
+#include "engine/pair_time.hpp"
+
+namespace grangas {
+
+// Whether the interval from now to the horizon runs on near-pair lists: with global kicks,
+// if the reach the fastest particle (|v|^2 = vmax2) needs, with list_headroom, fits in the
+// cells (pairs within 1 + delta are then in neighbouring cells: the batch finds them all).
+void Engine::choose_lists(double vmax2) {
+  listed_ = false;
+  const double ht = horizon_ - t_now_;
+  if (!(p_.list_skin > 0 && forcing_ && forcing_->global() && ht > 0 && ht < EventTree::kNever))
+    return;
+  const double vb = p_.list_headroom * std::sqrt(vmax2);
+  const double delta = 2.0 * vb * ht;                      // the reach of any pair at speeds <= vb
+  const double room = (grid_.width() - 1.0) * (1 - 1e-9);  // cells round off at 1e-16
+  if (!(delta <= room)) return;
+  listed_ = true;
+  list_vb2_ = vb * vb;
+  const double reach = 1.0 + delta * (1 + 1e-9) + 1e-12;  // no pair at exactly the bound lost
+  list_gap_ = reach * reach - 1.0;
+}
+
+// The rows from the layers' pairs (rebuild(), after the offers), with the offers' chunks and
+// two phases: layer z's pairs touch the rows of layers z and z + 1 only.
+void Engine::build_lists(uint32_t chunks) {
+  const uint32_t m = grid_.per_side();
+  auto layer0 = [&](uint32_t c) { return uint32_t(uint64_t(m) * c / chunks); };
+  near_.reset(n_);
+  auto layers = [&](auto step, bool last) {
+    pool_->run(chunks, [&](unsigned c) {
+      if (last) return (near_.*step)(layer0(c + 1) - 1);
+      for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (near_.*step)(z);
+    });
+  };
+  layers(&NearList::count_layer, false);
+  layers(&NearList::count_layer, true);
+  near_.offsets_from_counts(n_);
+  layers(&NearList::fill_layer, false);
+  layers(&NearList::fill_layer, true);
+  pool_->run(chunks, [&](unsigned c) {
+    near_.sort_rows(uint32_t(uint64_t(n_) * c / chunks), uint32_t(uint64_t(n_) * (c + 1) / chunks));
+  });
+}
+
+// predict_cells for an interval run on near-pair lists: the partners are i's list, in its
+// order. Positions are not wrapped during such an interval (there are no crossings), so the
+// periodic image of each partner is the nearest one: list partners are < 2 sigma apart.
+void Engine::predict_list(uint32_t i, uint32_t skip) {
+  const Particle* __restrict part = part_.data();
+  const Particle a = part[i];
+  Event& e = ev_[i];
+  double best = EventTree::kNever;
+  uint32_t partner = CellGrid::kNone;
+  const double t = t_now_, h = horizon_, l = p_.box_length, half = 0.5 * l;
+  const uint32_t *p0 = near_.begin(i), *p1 = near_.end(i);
+  for (const uint32_t* p = p0; p != p1; ++p) __builtin_prefetch(&part[*p]);
+  for (const uint32_t* p = p0; p != p1; ++p) {
+    const uint32_t j = *p;
+    if (j == skip) continue;
+    const Particle& b = part[j];
+    Vec3 shift;
+    for (int k = 0; k < 3; ++k) {
+      const double d = b.r[k] - a.r[k];
+      shift[k] = d > half ? -l : (d < -half ? l : 0.0);
+    }
+    const double tc = detail::pair_time(a, b, shift, t, best < h ? best : h);
+    if (tc < best) {
+      best = tc;
+      partner = j;
+    }
+  }
+  e.t_coll = best;
+  if (partner != CellGrid::kNone) {
+    e.partner = partner;
+    e.partner_stamp = ev_[partner].stamp;
+  }
+}
+
+// After an interval on near-pair lists (synchronised): the positions, which drifted up to
+// delta / 2 out of their cells and of the box, wrapped into [0, L) and each particle moved to
+// the cell of its position, in memory order.
+void Engine::refresh_cells() {
+  const double l = p_.box_length;
+  Particle* part = part_.data();
+  for (uint32_t k = 0; k < n_; ++k) {
+    Particle& a = part[k];
+    for (int d = 0; d < 3; ++d) {
+      if (a.r[d] < 0) a.r[d] += l;
+      if (a.r[d] >= l) a.r[d] -= l;
+    }
+    const uint32_t c = grid_.cell_of(a.r.x, a.r.y, a.r.z);
+    if (c == a.cell) continue;
+    grid_.remove(part, k, grid_.linear(a.cell));
+    a.cell = c;
+    grid_.insert(part, k, grid_.linear(c));
+  }
+}
+
+// A collision made a particle faster than the lists allow: from now on they might miss a
+// pair. Synchronise at t, put the cells right and re-predict everyone (lists or cells again,
+// as rebuild() decides for the rest of the interval). Rare: the bound has list_headroom.
+void Engine::relist(double t) {
+  relist_ = false;
+  for (Particle& a : part_) advance(a, t);
+  refresh_cells();
+  listed_ = false;
+  rebuild();
+}
+
+}  // namespace grangas
