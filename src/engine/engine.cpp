@@ -53,8 +53,11 @@ Engine& Engine::operator=(Engine&&) noexcept = default;
 void Engine::setup() {
   if ((p_.interrupt_every & (p_.interrupt_every - 1)) != 0 || p_.interrupt_every == 0)
     throw std::invalid_argument("Engine: interrupt_every must be a power of two");
-  if (!(p_.list_skin >= 0) || !(p_.list_headroom >= 1))
-    throw std::invalid_argument("Engine: list_skin must be >= 0 and list_headroom >= 1");
+  // The bounds the state reader holds them to (a skin of 1e6 sigma would be no list).
+  if (!(p_.list_skin >= 0 && p_.list_skin < 1e6) ||
+      !(p_.list_headroom >= 1 && p_.list_headroom < 1e6))
+    throw std::invalid_argument(
+        "Engine: list_skin must be in [0, 1e6) and list_headroom in [1, 1e6)");
   const double l = p_.box_length;
   const double density = n_ / (l * l * l);
   // Cells hold ~cell_occupancy particles, but are never below sigma nor fewer than 3 a side.
@@ -156,7 +159,6 @@ bool Engine::run_events(const Interrupt& interrupt) {
       } else {
         cross(i, t);
       }
-      if (relist_) relist(t);
     }
     // Checked after the event, so that a continued call starts with the next one.
     if ((++events_ & mask) == 0 || i == n_)
@@ -205,9 +207,9 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   if (log_) log_->push_back({t, id_[i], id_[j], gn});
   // They separate after the collision, so neither can hit the other again until one of
   // them changes course: skip the pair (this also keeps e = 0 pairs from re-colliding).
-  if (listed_) {
-    // The lists hold while no speed exceeds their bound: else re-make them now (run_events).
-    relist_ = norm2(a.v) > list_vb2_ || norm2(b.v) > list_vb2_;
+  if (listed_ && (norm2(a.v) > list_vb2_ || norm2(b.v) > list_vb2_)) {
+    relist(t, i, j);  // the lists hold while no speed exceeds their bound: re-make them now
+  } else if (listed_) {
     predict_list(i, j);
     schedule(i);
     predict_list(j, i);

@@ -189,7 +189,8 @@ class Engine {
   void choose_lists(double vmax2);
   void build_lists(uint32_t chunks);
   void refresh_cells();   // after a listed interval: positions into [0, L), cells from them
-  void relist(double t);  // a speed passed the lists' bound: synchronise and re-predict all
+  // A collision of i and j at t made a speed pass the lists' bound: synchronise, re-predict all.
+  void relist(double t, uint32_t i, uint32_t j);
   void predict_list(uint32_t i, uint32_t skip);  // against the near-pair list only
   template <bool kVector, bool kList>
   void offer_layer(uint32_t cz);
@@ -232,7 +233,7 @@ class Engine {
   BatchCopy batch_;                                 // rebuild(): r, v, cells in flattened order
   // The interval runs on near-pair lists (state: saved mid-interval): the lists, the bound
   // on |v|^2 they hold for, and their reach ((1 + delta)^2 - 1 on the gap |dr|^2 - 1).
-  bool listed_ = false, relist_ = false;
+  bool listed_ = false;
   NearList near_;
   double list_vb2_ = 0, list_gap_ = 0;
   std::vector<double> chunk_vmax2_;                 // rebuild(): the fastest |v|^2 of each chunk

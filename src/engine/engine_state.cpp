@@ -182,6 +182,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
       index_of_id_[id] = k;
       for (int d = 0; d < 3; ++d)
         if (!std::isfinite(a.r[d]) || !std::isfinite(a.v[d])) bad("particle not finite");
+      // No particle holds more than the total kinetic energy (up to the running sum's
+      // round-off): a damaged speed of 1e100 would make crossings that never advance time.
+      if (!(0.5 * norm2(a.v) <= ke_ * (1 + 1e-6) + 1e-300)) bad("speed above the total energy");
       // Between segments every particle is at time(); inside one, at its last event.
       const bool t_ok = in_segment_ ? segment_t0_ <= a.t && a.t <= t_now_ : a.t == t_now_;
       if (!t_ok || e.partner >= n_ || axis > 2 || (dir != 1 && dir != -1) || std::isnan(e.t_coll) ||
@@ -232,6 +235,10 @@ void Engine::read_lists(codec::Reader& r) {
   if (r.left() / 4 < size_t(n_) + 1) bad("truncated near-pair lists");
   std::vector<uint32_t> offsets(size_t(n_) + 1), entries;
   for (uint32_t& v : offsets) v = r.u32("near-pair lists");
+  // A listed state never holds a speed above the bound: the collision that made one re-made
+  // the lists at once. (A damaged speed would fly unchecked through the lists' interval.)
+  for (uint32_t k = 0; k < n_; ++k)
+    if (!(norm2(part_[k].v) <= list_vb2_)) bad("speed above the near-pair lists' bound");
   if (offsets[0] != 0) bad("near-pair lists inconsistent");
   for (uint32_t k = 0; k < n_; ++k)
     if (offsets[k + 1] < offsets[k]) bad("near-pair lists inconsistent");

@@ -11,6 +11,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -40,13 +41,16 @@ class NearList {
     for (uint64_t p : found_[l]) ++offset_[p >> 32], ++offset_[uint32_t(p)];
   }
   void offsets_from_counts(uint32_t n) {
-    uint32_t sum = 0;
+    uint64_t sum = 0;
     for (uint32_t k = 0; k < n; ++k) {
       const uint32_t c = offset_[k];
-      offset_[k] = cursor_[k] = sum;
+      if (sum > UINT32_MAX) break;
+      offset_[k] = cursor_[k] = uint32_t(sum);
       sum += c;
     }
-    offset_[n] = sum;
+    if (sum > UINT32_MAX)  // rows of 32-bit offsets: a skin far beyond any use
+      throw std::length_error("near-pair lists above 2^32 entries: lower engine list_skin");
+    offset_[n] = uint32_t(sum);
     entries_.resize(sum);
   }
   void fill_layer(uint32_t l) {

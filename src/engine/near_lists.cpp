@@ -1,7 +1,9 @@
 // engine/near_lists.cpp — intervals run on near-pair lists (engine/near_list.hpp): whether
 // an interval can, the rows the batch found, predicting against them, and the way back to
 // cells (re-binning after the interval, re-making everything when a speed passes the bound).
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "engine/engine.hpp"
 #include "engine/pair_time.hpp"
@@ -21,7 +23,7 @@ void Engine::choose_lists(double vmax2) {
   const double room = (grid_.width() - 1.0) * (1 - 1e-9);  // cells round off at 1e-16
   if (!(delta <= room)) return;
   listed_ = true;
-  list_vb2_ = vb * vb;
+  list_vb2_ = std::max(vb * vb, vmax2);  // the fastest particle within it, round-off aside
   const double reach = 1.0 + delta * (1 + 1e-9) + 1e-12;  // no pair at exactly the bound lost
   list_gap_ = reach * reach - 1.0;
 }
@@ -105,12 +107,22 @@ void Engine::refresh_cells() {
 // A collision made a particle faster than the lists allow: from now on they might miss a
 // pair. Synchronise at t, put the cells right and re-predict everyone (lists or cells again,
 // as rebuild() decides for the rest of the interval). Rare: the bound has list_headroom.
-void Engine::relist(double t) {
-  relist_ = false;
+void Engine::relist(double t, uint32_t i, uint32_t j) {
   for (Particle& a : part_) advance(a, t);
   refresh_cells();
   listed_ = false;
   rebuild();
+  // As after any collision, the pair that just separated is not offered to itself again (at
+  // e = 0 it is left touching, and pair_time could give it a second contact now).
+  for (const auto& [p, q] : {std::pair{i, j}, std::pair{j, i}}) {
+    if (listed_) {
+      predict_list(p, q);
+    } else {
+      predict_cells(p, 0, 0, q);
+      predict_crossing(p);
+    }
+    schedule(p);
+  }
 }
 
 }  // namespace grangas

@@ -2,6 +2,7 @@
 // approach-speed histogram of the fast engine (docs/collapse.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/engine.hpp"
@@ -103,6 +104,37 @@ TEST(EngineCollapse, TcModelEndsCollapseChains) {
   uint64_t slow = 0;
   for (int k = 0; k < kSpeedBinOffset - 6; ++k) slow += d.approach_speed[k];
   EXPECT_LT(double(slow) / d.collisions, 1e-3);
+}
+
+}  // namespace
+}  // namespace grangas
+
+namespace grangas {
+namespace {
+
+// e = 0 on near-pair lists with headroom 1, so that collisions re-make the lists
+// mid-interval: the pair whose collision did so is left touching (g_n = 0 after it), and
+// the re-prediction of everyone must still skip it, as after any collision. Once it did
+// not: that pair collided again at the same instant (4 such repeats for this seed).
+TEST(EngineCollapse, PairThatRemadeTheListsDoesNotRecollideAtOnce) {
+  const uint32_t n = 300;
+  EngineParams p;
+  p.box_length = std::cbrt(n * M_PI / 6 / 0.2);
+  p.restitution = 0.0;
+  p.guard_speed = 1e-9;
+  p.forcing = WhiteNoiseParams{0.5, 0.004, n, 5};
+  p.list_headroom = 1.0;
+  Engine e(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 3));
+  std::vector<CollisionRecord> log;
+  e.set_collision_log(&log);
+  e.advance_to(2.0);
+  const EngineStats& s = e.stats();
+  ASSERT_GT(s.rebuilds, s.kick_events + 1 + 3) << "the lists were never re-made";
+  size_t repeats = 0;
+  for (size_t k = 1; k < log.size(); ++k)
+    repeats += log[k].time == log[k - 1].time && std::minmax(log[k].id_a, log[k].id_b) ==
+                                                     std::minmax(log[k - 1].id_a, log[k - 1].id_b);
+  EXPECT_EQ(repeats, 0u);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ struct StateCase {
   double interval = 0.02;  // between kicks when all are kicked
   double headroom = 1.1;   // EngineParams::list_headroom
   bool listed = false;     // every interval must run on near-pair lists (no crossings)
+  bool relists = false;    // some lists must be re-made mid-interval
 };
 
 EngineParams params(const StateCase& c) {
@@ -90,6 +91,8 @@ void check_interrupted_equals_uninterrupted(const StateCase& c) {
   EXPECT_EQ(0, std::memcmp(sa.vel.data(), sb.vel.data(), sa.vel.size() * sizeof(Vec3)));
   EXPECT_TRUE(same_stats(a.stats(), b.stats()));
   if (c.listed) EXPECT_EQ(a.stats().cell_crossings, 0u);
+  // One batch per kick and per segment; more are lists re-made mid-interval.
+  if (c.relists) EXPECT_GT(a.stats().rebuilds, a.stats().kick_events + targets.size() + 3);
   EXPECT_EQ(a.kick_step(), b.kick_step());
   EXPECT_EQ(a.save_state(), b.save_state());
 }
@@ -102,7 +105,7 @@ TEST(EngineState, InterruptedGlobalKicksBitForBit) {
 // mid-interval (one batch per kick and per call otherwise).
 TEST(EngineState, InterruptedOnNearListsBitForBit) {
   check_interrupted_equals_uninterrupted({.interval = 0.004, .listed = true});
-  check_interrupted_equals_uninterrupted({.interval = 0.004, .headroom = 1.0});
+  check_interrupted_equals_uninterrupted({.interval = 0.004, .headroom = 1.0, .relists = true});
 }
 TEST(EngineState, InterruptedFewKicksBitForBit) {
   check_interrupted_equals_uninterrupted({.kicked = 10});
@@ -202,7 +205,7 @@ TEST(EngineState, DamagedStateIsRefusedNotACrash) {
   const StateCase c{.n = 60, .kicked = 10};
   const EngineParams p = params(c);
   Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
-  e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; });
+  ASSERT_FALSE(e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; }));
   const std::string good = e.save_state();
   std::mt19937_64 rng(9);
   int refused = 0;
@@ -213,7 +216,7 @@ TEST(EngineState, DamagedStateIsRefusedNotACrash) {
     if (trial % 4 == 0) bad.resize(rng() % good.size());
     try {
       Engine f(p, bad);
-      f.advance_to(0.6);
+      f.advance_to(0.5, [n = 0]() mutable { return ++n > 400; });  // the call it was in
     } catch (const std::invalid_argument&) {
       ++refused;
     } catch (const CollapseError&) {
@@ -252,31 +255,37 @@ TEST(EngineState, Version2StateResumesWithoutLists) {
   EXPECT_GT(r3.stats().cell_crossings, 0u);  // on cells, as the run that wrote it
 }
 
-// The same for a state saved mid-interval on near-pair lists, damaged in its last third
-// (the lists, the cell heads and the last particles): refused or some engine, never a crash.
+// The same for a state saved mid-interval on near-pair lists (after collisions: the lists
+// are not empty), damaged in its last third (the lists, the cell heads and the last
+// particles) or anywhere: refused or some engine that continues its call, never a crash or
+// a loop that makes no progress (a damaged speed above the lists' bound is refused).
 TEST(EngineState, DamagedListedStateIsRefusedNotACrash) {
   const StateCase c{.n = 60, .kicked = 60, .interval = 0.004};
   const EngineParams p = params(c);
   Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
-  e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; });
-  ASSERT_EQ(e.stats().cell_crossings, 0u);  // on lists
+  ASSERT_TRUE(e.advance_to(1.0));
+  ASSERT_FALSE(e.advance_to(1.5, [n = 0]() mutable { return ++n == 3; }));
+  ASSERT_GT(e.stats().collisions, 100u);
   const std::string good = e.save_state();
+  // u32 magic, version, N, M | f64 skin, headroom | 8 f64, 3 u64, u32 | in-segment | listed
+  ASSERT_EQ(good.substr(124, 8), std::string("\x01\0\0\0\x01\0\0\0", 8)) << "not listed";
   std::mt19937_64 rng(10);
   int refused = 0;
   for (int trial = 0; trial < 400; ++trial) {
     std::string bad = good;
-    const size_t at = good.size() - 1 - rng() % (good.size() / 3);
+    const size_t tail = good.size() / 3;
+    const size_t at = trial % 2 ? rng() % good.size() : good.size() - 1 - rng() % tail;
     bad[at] = char(bad[at] ^ (1u << (rng() % 8)));
-    if (trial % 4 == 0) bad.resize(good.size() - 1 - rng() % (good.size() / 3));
+    if (trial % 4 == 0) bad.resize(good.size() - 1 - rng() % tail);
     try {
       Engine f(p, bad);
-      f.advance_to(0.6);
+      f.advance_to(1.5, [n = 0]() mutable { return ++n > 400; });
     } catch (const std::invalid_argument&) {
       ++refused;
     } catch (const CollapseError&) {
     }
   }
-  EXPECT_GT(refused, 100);
+  EXPECT_GT(refused, 150);
 }
 
 // A million kick events within the collapse window are no collapse (issue 13 item 3): only

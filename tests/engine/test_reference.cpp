@@ -14,7 +14,7 @@ namespace {
 struct Case {
   uint32_t n;
   double nu, e, t_end;
-  int kicked;  // 0 = no forcing
+  int kicked;     // 0 = no forcing
   double tc = 0;  // TC model contact time (0 = off)
   double kick_interval = 0.05;
   // Near-pair lists (engine/near_list.hpp): 0 = as the defaults fall; kOnLists = every
@@ -22,7 +22,9 @@ struct Case {
   // that make the fastest particle faster re-make the lists mid-interval (counted).
   int lists = 0;
 };
-constexpr int kOnLists = 1, kRelists = 2;
+// kMixed: headroom 1 and kicks every 0.06, so that some intervals run on lists, some are
+// re-made mid-interval, and some go on cells (with crossings) after that.
+constexpr int kOnLists = 1, kRelists = 2, kMixed = 3;
 
 // Round-off (1e-16) grows by chaos at a few e-folds per collision time; over the short runs
 // below (about two collisions per particle) it stays far below these bounds.
@@ -82,7 +84,7 @@ void compare(const Case& c, int calls = 4) {
       p.threads = threads;
       p.simd = simd;
       p.tc_time = c.tc;
-      if (c.lists == kRelists) p.list_headroom = 1.0;
+      if (c.lists == kRelists || c.lists == kMixed) p.list_headroom = 1.0;
       Engine fast(p, pos, vel);
       ASSERT_EQ(fast.threads(), threads);
       std::vector<CollisionRecord> log;
@@ -95,7 +97,10 @@ void compare(const Case& c, int calls = 4) {
       const EngineStats& st = fast.stats();
       if (c.lists == kOnLists) EXPECT_EQ(st.cell_crossings, 0u) << "an interval ran on cells";
       // One batch per kick and per call; more are the re-made lists.
-      if (c.lists == kRelists) EXPECT_GT(st.rebuilds, st.kick_events + calls + 3);
+      if (c.lists == kRelists || c.lists == kMixed)
+        EXPECT_GT(st.rebuilds, st.kick_events + calls + 3);
+      if (c.lists == kRelists) EXPECT_EQ(st.cell_crossings, 0u);
+      if (c.lists == kMixed) EXPECT_GT(st.cell_crossings, 0u);
       compare_logs(c, box, fast, log, ref);
     }
 }
@@ -143,11 +148,17 @@ TEST(ReferenceEngine, NearListsSameEvents) {
 // e = 0.1 with the TC model (t_c = 0.002) on lists: elastic contacts within t_c and
 // near-collapse recollisions ~1e-11 apart must be found on the lists as on cells.
 TEST(ReferenceEngine, NearListsTcModelSameEvents) {
-  compare({.n = 128, .nu = 0.214, .e = 0.1, .t_end = 1.2, .kicked = 128, .tc = 0.002,
-           .kick_interval = 0.01, .lists = kOnLists});
+  compare({.n = 128,
+           .nu = 0.214,
+           .e = 0.1,
+           .t_end = 1.2,
+           .kicked = 128,
+           .tc = 0.002,
+           .kick_interval = 0.01,
+           .lists = kOnLists});
 }
 // Headroom 1: the lists hold only up to the fastest speed at the kick, and collisions that
-// pass it re-make them at once (and the rest of such an interval may run on cells).
+// pass it re-make them at once; with kicks every 0.045 some re-made intervals go on cells.
 TEST(ReferenceEngine, NearListsRemadeMidIntervalSameEvents) {
   compare({.n = 128,
            .nu = 0.214,
@@ -156,6 +167,13 @@ TEST(ReferenceEngine, NearListsRemadeMidIntervalSameEvents) {
            .kicked = 128,
            .kick_interval = 0.01,
            .lists = kRelists});
+  compare({.n = 128,
+           .nu = 0.214,
+           .e = 0.9,
+           .t_end = 1.5,
+           .kicked = 128,
+           .kick_interval = 0.045,
+           .lists = kMixed});
 }
 TEST(ReferenceEngine, FewKicksSameEvents) {
   compare({100, 0.1, 0.3, 3.0, 6});
@@ -166,9 +184,13 @@ TEST(ReferenceEngine, DiluteSameEvents) {
 // e = 0.1 at high density: clusters form in which a few spheres recollide ~1e-11 apart (a
 // guarded near-collapse), and there the order of events is set by round-off. Up to the first
 // such burst (t ~ 1.35 for this seed) the fast engine must find every collision the reference does.
-TEST(ReferenceEngine, VeryInelasticDenseSameEvents) { compare({128, 0.214, 0.1, 1.2, 128}); }
+TEST(ReferenceEngine, VeryInelasticDenseSameEvents) {
+  compare({128, 0.214, 0.1, 1.2, 128});
+}
 // The TC model (t_c = 0.002, ~1 % of a collision time) elastic within t_c of a contact.
-TEST(ReferenceEngine, TcModelSameEvents) { compare({128, 0.214, 0.1, 1.2, 128, 0.002}); }
+TEST(ReferenceEngine, TcModelSameEvents) {
+  compare({128, 0.214, 0.1, 1.2, 128, 0.002});
+}
 // Many advance_to() boundaries (every ~0.1 collision per particle) against one reference call:
 // collisions less than t_c apart across a boundary must still be elastic. Before the TC memory
 // outlived the calls, this failed at the first contact a boundary cut.

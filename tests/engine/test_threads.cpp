@@ -17,6 +17,7 @@ struct Result {
   std::vector<CollisionRecord> log;
   Snapshot snap;
   EngineStats stats;
+  std::string state;  // save_state() inside a later call
 };
 
 using Simd = EngineParams::Simd;
@@ -52,6 +53,12 @@ Result run(uint32_t n, double e, bool heated, unsigned threads, Simd simd = Simd
   for (int k = 1; k <= 3; ++k) eng.advance_to(0.4 * k);
   r.snap = eng.snapshot();
   r.stats = eng.stats();
+  // And, heated, a state inside a call: right after a kick (the predicate is asked after
+  // every kick), so on lists with the lists just made.
+  if (heated) {
+    EXPECT_FALSE(eng.advance_to(5.0, [n = 0]() mutable { return ++n == 2; }));
+    r.state = eng.save_state();
+  }
   return r;
 }
 
@@ -71,6 +78,7 @@ void expect_same(const Result& a, const Result& b) {
   EXPECT_EQ(a.stats.virial, b.stats.virial);
   EXPECT_EQ(a.stats.injected_energy, b.stats.injected_energy);
   EXPECT_EQ(a.stats.dissipated_energy, b.stats.dissipated_energy);
+  EXPECT_TRUE(a.state == b.state) << "the states inside a call differ";
 }
 
 // 3000 spheres: 17 cells a side, so 2 and 3 threads split the layers into real chunks.
