@@ -117,14 +117,7 @@ bool Engine::advance_to(double t, const Interrupt& interrupt) {
 // positions wrapped into [0, L) as snapshot() does, cells recomputed from positions, arrays
 // sorted by (cell, id), the running energy summed in that order, the collapse window reset.
 void Engine::canonicalize() {
-  const double l = p_.box_length;
-  for (Particle& a : part_) {
-    for (int d = 0; d < 3; ++d) {
-      if (a.r[d] < 0) a.r[d] += l;
-      if (a.r[d] >= l) a.r[d] -= l;
-    }
-    a.cell = grid_.cell_of(a.r.x, a.r.y, a.r.z);
-  }
+  for (Particle& a : part_) a.cell = wrapped_cell(a);  // reorder() rebuilds the cell lists
   reorder();
   ke_ = kinetic_energy();
   events_ = 0;

@@ -189,6 +189,8 @@ class Engine {
   void choose_lists(double vmax2);
   void build_lists(uint32_t chunks);
   void refresh_cells();   // after a listed interval: positions into [0, L), cells from them
+  uint32_t wrapped_cell(Particle& a) const;      // a.r into [0, L); the cell of that position
+  void move_to_cell(uint32_t k, uint32_t cell);  // onto the list of `cell` (if not already)
   // A collision of i and j at t made a speed pass the lists' bound: synchronise, re-predict all.
   void relist(double t, uint32_t i, uint32_t j);
   void predict_list(uint32_t i, uint32_t skip);  // against the near-pair list only

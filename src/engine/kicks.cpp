@@ -38,7 +38,6 @@ void Engine::global_kick(double t, uint64_t step) {
   // After an interval on near-pair lists the positions drifted out of their cells: wrap them
   // and find their cells here (moves applied after, in memory order, as refresh_cells() would).
   const bool refresh = listed_;
-  const double l = p_.box_length;
   std::vector<std::vector<uint64_t>> moved(refresh ? tasks : 0);
   pool_->run(tasks, [&](unsigned c) {
     const uint32_t b1 = uint32_t(uint64_t(blocks) * (c + 1) / tasks);
@@ -55,11 +54,7 @@ void Engine::global_kick(double t, uint64_t step) {
         Particle& a = part_[k];
         advance(a, t);
         if (refresh) {
-          for (int d = 0; d < 3; ++d) {
-            if (a.r[d] < 0) a.r[d] += l;
-            if (a.r[d] >= l) a.r[d] -= l;
-          }
-          const uint32_t cell = grid_.cell_of(a.r.x, a.r.y, a.r.z);
+          const uint32_t cell = wrapped_cell(a);
           if (cell != a.cell) moved[c].push_back(uint64_t(k) << 32 | cell);
         }
         s += norm2(a.v);
@@ -74,12 +69,7 @@ void Engine::global_kick(double t, uint64_t step) {
     }
   });
   for (const auto& list : moved)
-    for (uint64_t mv : list) {
-      const uint32_t k = uint32_t(mv >> 32), cell = uint32_t(mv);
-      grid_.remove(part_.data(), k, grid_.linear(part_[k].cell));
-      part_[k].cell = cell;
-      grid_.insert(part_.data(), k, grid_.linear(cell));
-    }
+    for (uint64_t mv : list) move_to_cell(uint32_t(mv >> 32), uint32_t(mv));
   listed_ = false;
   double total_v2 = 0, total_gain = 0;
   for (uint32_t b = 0; b < blocks; ++b) total_v2 += sum_v2[b], total_gain += gain[b];

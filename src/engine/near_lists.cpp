@@ -88,20 +88,24 @@ void Engine::predict_list(uint32_t i, uint32_t skip) {
 // delta / 2 out of their cells and of the box, wrapped into [0, L) and each particle moved to
 // the cell of its position, in memory order.
 void Engine::refresh_cells() {
+  for (uint32_t k = 0; k < n_; ++k) move_to_cell(k, wrapped_cell(part_[k]));
+}
+
+uint32_t Engine::wrapped_cell(Particle& a) const {
   const double l = p_.box_length;
-  Particle* part = part_.data();
-  for (uint32_t k = 0; k < n_; ++k) {
-    Particle& a = part[k];
-    for (int d = 0; d < 3; ++d) {
-      if (a.r[d] < 0) a.r[d] += l;
-      if (a.r[d] >= l) a.r[d] -= l;
-    }
-    const uint32_t c = grid_.cell_of(a.r.x, a.r.y, a.r.z);
-    if (c == a.cell) continue;
-    grid_.remove(part, k, grid_.linear(a.cell));
-    a.cell = c;
-    grid_.insert(part, k, grid_.linear(c));
+  for (int d = 0; d < 3; ++d) {
+    if (a.r[d] < 0) a.r[d] += l;
+    if (a.r[d] >= l) a.r[d] -= l;
   }
+  return grid_.cell_of(a.r.x, a.r.y, a.r.z);
+}
+
+void Engine::move_to_cell(uint32_t k, uint32_t cell) {
+  Particle& a = part_[k];
+  if (cell == a.cell) return;
+  grid_.remove(part_.data(), k, grid_.linear(a.cell));
+  a.cell = cell;
+  grid_.insert(part_.data(), k, grid_.linear(cell));
 }
 
 // A collision made a particle faster than the lists allow: from now on they might miss a
