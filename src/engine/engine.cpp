@@ -202,22 +202,25 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   // them changes course: skip the pair (this also keeps e = 0 pairs from re-colliding).
   if (listed_ && (norm2(a.v) > list_vb2_ || norm2(b.v) > list_vb2_)) {
     relist(t, i, j);  // the lists hold while no speed exceeds their bound: re-make them now
-  } else if (listed_) {
-    predict_list(i, j);
-    schedule(i);
-    predict_list(j, i);
-    schedule(j);
   } else {
-    predict_cells(i, 0, 0, j);
-    predict_crossing(i);
-    schedule(i);
-    predict_cells(j, 0, 0, i);
-    predict_crossing(j);
-    schedule(j);
+    predict_apart(i, j);
+    predict_apart(j, i);
   }
   // Only collisions count towards the collapse detector: kicks and crossings at a high rate
   // are no collapse (a tiny forcing.kick_interval made 2^20 kick events look like one).
   if ((++collisions_in_window_ & 0xFFFFFu) == 0) check_collapse();
+}
+
+// Particle p's next event after its collision with q, which it cannot hit again before one
+// of them changes course (on lists or on cells, as the interval runs).
+void Engine::predict_apart(uint32_t p, uint32_t q) {
+  if (listed_) {
+    predict_list(p, q);
+  } else {
+    predict_cells(p, 0, 0, q);
+    predict_crossing(p);
+  }
+  schedule(p);
 }
 
 void Engine::cross(uint32_t i, double) {

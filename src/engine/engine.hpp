@@ -173,6 +173,7 @@ class Engine {
   bool run_events(const Interrupt& interrupt);
   void canonicalize();
   void collide(uint32_t i, uint32_t j, double t);
+  void predict_apart(uint32_t p, uint32_t q);  // p's next event after colliding with q
   void cross(uint32_t i, double t);
   void system_event(double t);
   void check_collapse();
@@ -184,6 +185,7 @@ class Engine {
   void sync_all(double t);
 
   void rebuild();
+  void layers_in_two_phases(uint32_t chunks, const std::function<void(uint32_t)>& f);
   double flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& order);
   // near-pair lists (near_lists.cpp)
   void choose_lists(double vmax2);
@@ -238,7 +240,6 @@ class Engine {
   bool listed_ = false;
   NearList near_;
   double list_vb2_ = 0, list_gap_ = 0;
-  std::vector<double> chunk_vmax2_;                 // rebuild(): the fastest |v|^2 of each chunk
   std::unique_ptr<WorkerPool> pool_;                // threads of the batch work
   // Global kicks on more than one thread: the next kick's draws, made during the event loop
   // (engine/kick_ahead.hpp, kicks.cpp).

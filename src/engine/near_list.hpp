@@ -1,5 +1,5 @@
 // engine/near_list.hpp — (private) the near-pair lists of a kick interval: for every particle,
-// the others within 1 + delta of it when the lists were made (rebuild.cpp, predict.cpp).
+// the others within 1 + delta of it when the lists were made (rebuild.cpp, near_lists.cpp).
 //
 // With global kicks every particle is re-predicted at the next kick, so the event loop only
 // needs partners it can reach before then. If no speed exceeds V_b = delta / (2 (h - t0)),

@@ -3,7 +3,6 @@
 // cells (re-binning after the interval, re-making everything when a speed passes the bound).
 #include <algorithm>
 #include <cmath>
-#include <utility>
 
 #include "engine/engine.hpp"
 #include "engine/pair_time.hpp"
@@ -28,23 +27,13 @@ void Engine::choose_lists(double vmax2) {
   list_gap_ = reach * reach - 1.0;
 }
 
-// The rows from the layers' pairs (rebuild(), after the offers), with the offers' chunks and
-// two phases: layer z's pairs touch the rows of layers z and z + 1 only.
+// The rows from the layers' pairs (rebuild(), after the offers), in the offers' two phases:
+// layer z's pairs touch the rows of layers z and z + 1 only.
 void Engine::build_lists(uint32_t chunks) {
-  const uint32_t m = grid_.per_side();
-  auto layer0 = [&](uint32_t c) { return uint32_t(uint64_t(m) * c / chunks); };
   near_.reset(n_);
-  auto layers = [&](auto step, bool last) {
-    pool_->run(chunks, [&](unsigned c) {
-      if (last) return (near_.*step)(layer0(c + 1) - 1);
-      for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (near_.*step)(z);
-    });
-  };
-  layers(&NearList::count_layer, false);
-  layers(&NearList::count_layer, true);
+  layers_in_two_phases(chunks, [&](uint32_t z) { near_.count_layer(z); });
   near_.offsets_from_counts(n_);
-  layers(&NearList::fill_layer, false);
-  layers(&NearList::fill_layer, true);
+  layers_in_two_phases(chunks, [&](uint32_t z) { near_.fill_layer(z); });
   pool_->run(chunks, [&](unsigned c) {
     near_.sort_rows(uint32_t(uint64_t(n_) * c / chunks), uint32_t(uint64_t(n_) * (c + 1) / chunks));
   });
@@ -118,15 +107,8 @@ void Engine::relist(double t, uint32_t i, uint32_t j) {
   rebuild();
   // As after any collision, the pair that just separated is not offered to itself again (at
   // e = 0 it is left touching, and pair_time could give it a second contact now).
-  for (const auto& [p, q] : {std::pair{i, j}, std::pair{j, i}}) {
-    if (listed_) {
-      predict_list(p, q);
-    } else {
-      predict_cells(p, 0, 0, q);
-      predict_crossing(p);
-    }
-    schedule(p);
-  }
+  predict_apart(i, j);
+  predict_apart(j, i);
 }
 
 }  // namespace grangas

@@ -2,6 +2,7 @@
 // every particle (after a global kick or at the start of advance_to), split over threads.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "engine/engine.hpp"
 #include "engine/pair_time.hpp"
@@ -289,6 +290,18 @@ const char* Engine::kernel_name() const {
                                                         : "avx2";
 }
 
+// f(z) for every z-layer on the batch's chunks of >= 2 layers: first all but each chunk's
+// last layer, then (after the pool's join) the last ones. Work on layer z that touches only
+// layers z and z + 1 is then never done on two threads at once.
+void Engine::layers_in_two_phases(uint32_t chunks, const std::function<void(uint32_t)>& f) {
+  const uint32_t m = grid_.per_side();
+  auto layer0 = [&](uint32_t c) { return uint32_t(uint64_t(m) * c / chunks); };
+  pool_->run(chunks, [&](unsigned c) {
+    for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) f(z);
+  });
+  pool_->run(chunks, [&](unsigned c) { f(layer0(c + 1) - 1); });
+}
+
 // Re-predict every particle from the synchronised state; each pair of neighbouring cells is
 // visited once and its time offered to both particles. The z-layers are split into one
 // contiguous chunk of >= 2 layers per thread. Layer z writes the events of layers z and
@@ -307,14 +320,14 @@ void Engine::rebuild() {
   chunk_order_.resize(chunks);
   kick_slots_.reserve(n_);  // at once, not by doubling, after release_scratch()
   std::vector<uint32_t> count(chunks + 1, 0);
-  chunk_vmax2_.assign(chunks, 0.0);
+  std::vector<double> chunk_vmax2(chunks, 0.0);  // the fastest |v|^2 of each chunk
   pool_->run(chunks, [&](unsigned c) {
     std::vector<uint32_t>& out = c ? chunk_order_[c] : kick_slots_;
-    chunk_vmax2_[c] = flatten_layers(layer0(c), layer0(c + 1), out);
+    chunk_vmax2[c] = flatten_layers(layer0(c), layer0(c + 1), out);
     count[c + 1] = uint32_t(out.size());
   });
   for (uint32_t c = 0; c < chunks; ++c) count[c + 1] += count[c];
-  choose_lists(*std::max_element(chunk_vmax2_.begin(), chunk_vmax2_.end()));
+  choose_lists(*std::max_element(chunk_vmax2.begin(), chunk_vmax2.end()));
   kick_slots_.resize(n_);
   cell_start_[cells] = n_;
   batch_.resize(n_);
@@ -343,10 +356,7 @@ void Engine::rebuild() {
   });
   const auto offer = offer_layer_[listed_];
   if (listed_) near_.prepare(m);
-  pool_->run(chunks, [&](unsigned c) {
-    for (uint32_t z = layer0(c); z + 1 < layer0(c + 1); ++z) (this->*offer)(z);
-  });
-  pool_->run(chunks, [&](unsigned c) { (this->*offer)(layer0(c + 1) - 1); });
+  layers_in_two_phases(chunks, [&](uint32_t z) { (this->*offer)(z); });
   if (listed_) build_lists(chunks);
   // Calendar leaves and the tree's first level in parallel (groups of four leaves).
   tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);

@@ -122,58 +122,34 @@ TEST(ReferenceEngine, GlobalKicksSmallBoxesSameEvents) {
 }
 // Kicks every 0.01 (~0.05 collision times): every interval runs on near-pair lists, with
 // positions drifting out of their cells and the box between kicks.
+// A heated case on near-pair lists: every particle kicked (all but one if N is odd).
+Case listed(uint32_t n, double nu, double e, double t_end, double kick_interval, int lists,
+            double tc = 0) {
+  return {.n = n,
+          .nu = nu,
+          .e = e,
+          .t_end = t_end,
+          .kicked = int(n & ~1u),
+          .tc = tc,
+          .kick_interval = kick_interval,
+          .lists = lists};
+}
+
 TEST(ReferenceEngine, NearListsSameEvents) {
-  compare({.n = 128,
-           .nu = 0.214,
-           .e = 0.5,
-           .t_end = 1.5,
-           .kicked = 128,
-           .kick_interval = 0.01,
-           .lists = kOnLists});
-  compare({.n = 21,
-           .nu = 0.214,
-           .e = 0.5,
-           .t_end = 3.0,
-           .kicked = 20,
-           .kick_interval = 0.01,
-           .lists = kOnLists});
-  compare({.n = 250,
-           .nu = 0.3,
-           .e = 0.2,
-           .t_end = 1.0,
-           .kicked = 250,
-           .kick_interval = 0.005,
-           .lists = kOnLists});
+  compare(listed(128, 0.214, 0.5, 1.5, 0.01, kOnLists));
+  compare(listed(21, 0.214, 0.5, 3.0, 0.01, kOnLists));
+  compare(listed(250, 0.3, 0.2, 1.0, 0.005, kOnLists));
 }
 // e = 0.1 with the TC model (t_c = 0.002) on lists: elastic contacts within t_c and
 // near-collapse recollisions ~1e-11 apart must be found on the lists as on cells.
 TEST(ReferenceEngine, NearListsTcModelSameEvents) {
-  compare({.n = 128,
-           .nu = 0.214,
-           .e = 0.1,
-           .t_end = 1.2,
-           .kicked = 128,
-           .tc = 0.002,
-           .kick_interval = 0.01,
-           .lists = kOnLists});
+  compare(listed(128, 0.214, 0.1, 1.2, 0.01, kOnLists, 0.002));
 }
 // Headroom 1: the lists hold only up to the fastest speed at the kick, and collisions that
 // pass it re-make them at once; with kicks every 0.045 some re-made intervals go on cells.
 TEST(ReferenceEngine, NearListsRemadeMidIntervalSameEvents) {
-  compare({.n = 128,
-           .nu = 0.214,
-           .e = 0.9,
-           .t_end = 1.5,
-           .kicked = 128,
-           .kick_interval = 0.01,
-           .lists = kRelists});
-  compare({.n = 128,
-           .nu = 0.214,
-           .e = 0.9,
-           .t_end = 1.5,
-           .kicked = 128,
-           .kick_interval = 0.045,
-           .lists = kMixed});
+  compare(listed(128, 0.214, 0.9, 1.5, 0.01, kRelists));
+  compare(listed(128, 0.214, 0.9, 1.5, 0.045, kMixed));
 }
 TEST(ReferenceEngine, FewKicksSameEvents) {
   compare({100, 0.1, 0.3, 3.0, 6});
