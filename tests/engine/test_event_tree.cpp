@@ -1,0 +1,62 @@
+// The event calendar (engine/event_tree.hpp) against a linear scan: after every update the
+// root must be the least (time, leaf) pair, ties to the lowest leaf (the calendar order is
+// then a function of the event times alone, which the bit-for-bit claims rest on).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "engine/event_tree.hpp"
+
+namespace grangas {
+namespace {
+
+// The root the tree must show: the first leaf of the least time (kNever if all are).
+uint32_t least(const std::vector<double>& e) {
+  uint32_t w = 0;
+  for (uint32_t k = 1; k < e.size(); ++k)
+    if (e[k] < e[w]) w = k;
+  return w;
+}
+
+void expect_root(const EventTree& tree, const std::vector<double>& e, const char* when) {
+  const uint32_t w = least(e);
+  ASSERT_EQ(tree.top(), w) << when;
+  ASSERT_EQ(tree.top_time(), e[w]) << when;
+}
+
+// Sizes around the 4-ary levels' edges (1, a single leaf; 4^k and 4^k +- 1), times drawn
+// from a few values so that ties are common, updates that keep, raise and lower the root.
+TEST(EventTree, RootIsTheLeastTimeAndTheFirstLeafOfIt) {
+  std::mt19937_64 rng(20261222);
+  for (uint32_t n : {1u, 2u, 3u, 4u, 5u, 15u, 16u, 17u, 63u, 64u, 65u, 1000u, 4097u}) {
+    SCOPED_TRACE(n);
+    EventTree tree;
+    tree.resize(n);
+    std::vector<double> e(n, EventTree::kNever);
+    expect_root(tree, e, "fresh");
+    std::uniform_int_distribution<uint32_t> leaf(0, n - 1), value(0, 7);
+    auto draw_time = [&] {
+      const uint32_t v = value(rng);
+      return v == 7 ? EventTree::kNever : 0.25 * v;
+    };
+    // A bulk load (as the batch does), then single updates (as the event loop does).
+    for (uint32_t k = 0; k < n; ++k) {
+      e[k] = draw_time();
+      tree.set_leaf(k, e[k]);
+    }
+    tree.build();
+    expect_root(tree, e, "built");
+    for (int step = 0; step < 4000; ++step) {
+      // Half of the updates hit the root's own leaf, as the event loop's do.
+      const uint32_t k = step % 2 ? tree.top() : leaf(rng);
+      e[k] = step % 7 == 0 ? e[k] : draw_time();  // sometimes the time it had
+      tree.update(k, e[k]);
+      expect_root(tree, e, "updated");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace grangas
