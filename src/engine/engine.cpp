@@ -257,7 +257,7 @@ void Engine::system_event(double t) {
     global_kick(t, step);
   else
     few_kicks(t, step);
-  tree_.update(n_, next_kick_);
+  tree_.update(n_, next_kick_, leaf_time(n_ ^ 1));
 }
 
 void Engine::check_collapse() {

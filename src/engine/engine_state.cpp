@@ -212,12 +212,7 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     if (forcing_) forcing_->set_strength(strength);
     if (in_segment_) {  // as rebuild() and schedule() leave them
       horizon_ = forcing_ && forcing_->global() ? std::min(stop_, next_kick_) : stop_;
-      for (uint32_t i = 0; i < n_; ++i) {
-        const Event& e = ev_[i];
-        tree_.set_leaf(i, e.t_coll < e.t_cross ? e.t_coll : e.t_cross);
-      }
-      tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
-      tree_.build();
+      build_calendar();
     }
   } catch (const codec::DecodeError& e) {
     bad(e.what());

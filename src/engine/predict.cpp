@@ -134,8 +134,7 @@ void Engine::predict_crossing(uint32_t i) {
 }
 
 void Engine::schedule(uint32_t i) {
-  const Event& e = ev_[i];
-  tree_.update(i, e.t_coll < e.t_cross ? e.t_coll : e.t_cross);
+  tree_.update(i, leaf_time(i), leaf_time(i ^ 1));  // i ^ 1: its sibling, on the same line
 }
 
 }  // namespace grangas

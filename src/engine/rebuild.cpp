@@ -358,17 +358,12 @@ void Engine::rebuild() {
   if (listed_) near_.prepare(m);
   layers_in_two_phases(chunks, [&](uint32_t z) { (this->*offer)(z); });
   if (listed_) build_lists(chunks);
-  // Calendar leaves and the tree's first level in parallel (groups of four leaves).
-  tree_.set_leaf(n_, forcing_ ? next_kick_ : EventTree::kNever);
-  const uint32_t groups = tree_.groups();
+  // The calendar's bottom level in parallel (pairs of leaves, read from the events).
+  const uint32_t pairs = tree_.pairs();
   pool_->run(chunks, [&](unsigned c) {
-    const uint32_t g0 = uint32_t(uint64_t(groups) * c / chunks),
-                   g1 = uint32_t(uint64_t(groups) * (c + 1) / chunks);
-    for (uint32_t i = 4 * g0; i < std::min(4 * g1, n_); ++i) {
-      const Event& e = ev_[i];
-      tree_.set_leaf(i, e.t_coll < e.t_cross ? e.t_coll : e.t_cross);
-    }
-    tree_.build_groups(g0, g1);
+    tree_.build_pairs(uint32_t(uint64_t(pairs) * c / chunks),
+                      uint32_t(uint64_t(pairs) * (c + 1) / chunks),
+                      [this](uint32_t k) { return leaf_time(k); });
   });
   tree_.build_upper();
   // Without global kicks a batch comes only at the start of a segment (every reorder interval,

@@ -41,18 +41,16 @@ TEST(EventTree, RootIsTheLeastTimeAndTheFirstLeafOfIt) {
       const uint32_t v = value(rng);
       return v == 7 ? EventTree::kNever : 0.25 * v;
     };
-    // A bulk load (as the batch does), then single updates (as the event loop does).
-    for (uint32_t k = 0; k < n; ++k) {
-      e[k] = draw_time();
-      tree.set_leaf(k, e[k]);
-    }
-    tree.build();
+    // A bulk load (as the batch does), then single updates (as the event loop does), the
+    // caller giving each leaf's time with its sibling's (kNever past the end).
+    for (uint32_t k = 0; k < n; ++k) e[k] = draw_time();
+    tree.build([&](uint32_t k) { return e[k]; });
     expect_root(tree, e, "built");
     for (int step = 0; step < 4000; ++step) {
       // Half of the updates hit the root's own leaf, as the event loop's do.
       const uint32_t k = step % 2 ? tree.top() : leaf(rng);
       e[k] = step % 7 == 0 ? e[k] : draw_time();  // sometimes the time it had
-      tree.update(k, e[k]);
+      tree.update(k, e[k], (k ^ 1) < n ? e[k ^ 1] : EventTree::kNever);
       expect_root(tree, e, "updated");
     }
   }
