@@ -182,10 +182,11 @@ class Engine {
   void predict_crossing(uint32_t i);
   void schedule(uint32_t i);
   // Calendar leaf k's time: particle k's earlier event, or for k = n_ the system's (the next
-  // kick; kNever without forcing). Past the last leaf kNever (the calendar's missing sibling).
+  // kick; kNever without forcing, whatever a restored state's unchecked next_kick_ says).
+  // Past the last leaf kNever (the calendar's missing sibling).
   double leaf_time(uint32_t k) const {
     if (k < n_) return ev_[k].t_coll < ev_[k].t_cross ? ev_[k].t_coll : ev_[k].t_cross;
-    return k == n_ ? next_kick_ : EventTree::kNever;
+    return k == n_ && forcing_ ? next_kick_ : EventTree::kNever;
   }
   void build_calendar() {
     tree_.build([this](uint32_t k) { return leaf_time(k); });
