@@ -131,6 +131,7 @@ bool Engine::run_events(const Interrupt& interrupt) {
     const double t = tree_.top_time();
     if (!(t < stop_)) return true;
     const uint32_t i = tree_.top();
+    tree_.prefetch(i);  // i is re-scheduled at the end of its event
     stats_.ke_integral += ke_ * (t - t_now_);
     t_now_ = t;
     if (i == n_) {
@@ -139,6 +140,7 @@ bool Engine::run_events(const Interrupt& interrupt) {
       Event& e = ev_[i];
       if (e.t_coll <= e.t_cross) {
         const uint32_t j = e.partner;
+        tree_.prefetch(j);
         if (ev_[j].stamp == e.partner_stamp) {
           collide(i, j, t);
         } else {  // the partner changed course since: predict again (lazy invalidation)

@@ -47,6 +47,9 @@ class EventTree {
     nodes_.assign(total, Node{kNever, 0, 0});
   }
   uint32_t leaves() const { return leaves_; }
+  // The one line an update of `leaf` reads that its caller has not just touched: its level-1
+  // node's group (3.8 MB at the paper's N, so out of cache).
+  void prefetch(uint32_t leaf) const { __builtin_prefetch(&nodes_[offset_[1] + (leaf >> 1)]); }
   uint32_t top() const { return root().leaf; }
   double top_time() const { return root().time; }
 
