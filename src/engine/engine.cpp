@@ -132,6 +132,13 @@ bool Engine::run_events(const Interrupt& interrupt) {
     if (!(t < stop_)) return true;
     const uint32_t i = tree_.top();
     tree_.prefetch(i);  // i is re-scheduled at the end of its event
+    // The partner's lines with i's: the calendar names it, so they need not wait for ev_[i].
+    if (const uint32_t j = tree_.top_aux(); j < n_) {
+      __builtin_prefetch(&part_[i]);
+      __builtin_prefetch(&part_[j]);
+      __builtin_prefetch(&ev_[j]);
+      tree_.prefetch(j);
+    }
     stats_.ke_integral += ke_ * (t - t_now_);
     t_now_ = t;
     if (i == n_) {
@@ -140,7 +147,6 @@ bool Engine::run_events(const Interrupt& interrupt) {
       Event& e = ev_[i];
       if (e.t_coll <= e.t_cross) {
         const uint32_t j = e.partner;
-        tree_.prefetch(j);
         if (ev_[j].stamp == e.partner_stamp) {
           collide(i, j, t);
         } else {  // the partner changed course since: predict again (lazy invalidation)
@@ -259,7 +265,7 @@ void Engine::system_event(double t) {
     global_kick(t, step);
   else
     few_kicks(t, step);
-  tree_.update(n_, next_kick_, leaf_time(n_ ^ 1));
+  tree_.update(n_, calendar_leaf(n_), calendar_leaf(n_ ^ 1));
 }
 
 void Engine::check_collapse() {

@@ -181,15 +181,20 @@ class Engine {
   void predict_cells(uint32_t i, int axis, int dir, uint32_t skip);  // dir 0: all 27 cells
   void predict_crossing(uint32_t i);
   void schedule(uint32_t i);
-  // Calendar leaf k's time: particle k's earlier event, or for k = n_ the system's (the next
-  // kick; kNever without forcing, whatever a restored state's unchecked next_kick_ says).
-  // Past the last leaf kNever (the calendar's missing sibling).
-  double leaf_time(uint32_t k) const {
-    if (k < n_) return ev_[k].t_coll < ev_[k].t_cross ? ev_[k].t_coll : ev_[k].t_cross;
-    return k == n_ && forcing_ ? next_kick_ : EventTree::kNever;
+  // Calendar leaf k: particle k's earlier event and, if it is a collision (run_events()
+  // collides when t_coll <= t_cross), its partner as the word (else n_); for k = n_ the
+  // system's (the next kick; kNever without forcing, whatever a restored state's unchecked
+  // next_kick_ says). Past the last leaf kNever (the calendar's missing sibling).
+  EventTree::Leaf calendar_leaf(uint32_t k) const {
+    if (k < n_) {
+      const Event& e = ev_[k];
+      return e.t_coll <= e.t_cross ? EventTree::Leaf{e.t_coll, e.partner}
+                                   : EventTree::Leaf{e.t_cross, n_};
+    }
+    return {k == n_ && forcing_ ? next_kick_ : EventTree::kNever, n_};
   }
   void build_calendar() {
-    tree_.build([this](uint32_t k) { return leaf_time(k); });
+    tree_.build([this](uint32_t k) { return calendar_leaf(k); });
   }
   // batches (rebuild.cpp)
   void sync_all(double t);

@@ -9,6 +9,9 @@
 // earliest (time, leaf) below it; a node's four children are one aligned 64-byte line. An
 // update walks one path (1 + log4 N/2 levels) and stops once an ancestor is unchanged; the
 // next event is the root; a rebuild after a global kick is O(N).
+// Each leaf also carries a word (`aux`; the engine gives the collision partner) that rides up
+// with its time in the nodes' spare bytes, so the root names the next event's partner before
+// the event itself is read, and the event loop fetches both particles' lines at once.
 // Ties go to the lowest leaf, so the root is always the least (time, leaf) pair: the
 // calendar order is a function of the event times alone.
 #pragma once
@@ -25,6 +28,10 @@ namespace grangas {
 class EventTree {
  public:
   static constexpr double kNever = std::numeric_limits<double>::infinity();
+  struct Leaf {
+    double time;
+    uint32_t aux;
+  };
 
   void resize(uint32_t leaves) {
     // Level 1: one node per pair of leaves; level k > 1: ceil(size(k-1) / 4) nodes; each
@@ -44,7 +51,7 @@ class EventTree {
       offset_[k] = total;
       total += pad4(count_[k]);
     }
-    nodes_.assign(total, Node{kNever, 0, 0});
+    nodes_.assign(total, Node{kNever, 0, 0});  // (aux 0 is a valid word: only a hint)
   }
   uint32_t leaves() const { return leaves_; }
   // The one line an update of `leaf` reads that its caller has not just touched: its level-1
@@ -52,14 +59,15 @@ class EventTree {
   void prefetch(uint32_t leaf) const { __builtin_prefetch(&nodes_[offset_[1] + (leaf >> 1)]); }
   uint32_t top() const { return root().leaf; }
   double top_time() const { return root().time; }
+  uint32_t top_aux() const { return root().aux; }
 
-  // Leaf `leaf` now has time t; its sibling (leaf ^ 1) has t_sibling (kNever past the end).
-  void update(uint32_t leaf, double t, double t_sibling) {
+  // Leaf `leaf` is now `self`; its sibling (leaf ^ 1) is `sibling` (time kNever past the end).
+  void update(uint32_t leaf, const Leaf& self, const Leaf& sibling) {
     uint32_t k = leaf >> 1;
     {  // level 1 from the pair
-      const Node best = least_of_pair(k, leaf & 1 ? t_sibling : t, leaf & 1 ? t : t_sibling);
+      const Node best = least_of_pair(k, leaf & 1 ? sibling : self, leaf & 1 ? self : sibling);
       Node& nd = nodes_[offset_[1] + k];
-      if (nd.leaf == best.leaf && nd.time == best.time) return;
+      if (same(nd, best)) return;
       nd = best;
     }
     for (uint32_t lev = 2; lev < levels_; ++lev) {
@@ -67,18 +75,19 @@ class EventTree {
       k >>= 2;
       const Node* w = least_of_four(c);
       Node& nd = nodes_[offset_[lev] + k];
-      if (nd.leaf == w->leaf && nd.time == w->time) return;  // the rest of the path is unchanged
+      if (same(nd, *w)) return;  // the rest of the path is unchanged
       nd = *w;
     }
   }
   // A rebuild in two steps, so that disjoint ranges of the first can run on threads at once:
-  // the level-1 nodes of pairs [k0, k1) from time_of(leaf), then the levels above.
+  // the level-1 nodes of pairs [k0, k1) from leaf_of(leaf), then the levels above.
   uint32_t pairs() const { return count_[1]; }
-  template <class TimeOf>
-  void build_pairs(uint32_t k0, uint32_t k1, const TimeOf& time_of) {
+  template <class LeafOf>
+  void build_pairs(uint32_t k0, uint32_t k1, const LeafOf& leaf_of) {
     for (uint32_t k = k0; k < k1; ++k) {
       const uint32_t a = 2 * k, b = a + 1;
-      nodes_[offset_[1] + k] = least_of_pair(k, time_of(a), b < leaves_ ? time_of(b) : kNever);
+      nodes_[offset_[1] + k] =
+          least_of_pair(k, leaf_of(a), b < leaves_ ? leaf_of(b) : Leaf{kNever, 0});
     }
   }
   void build_upper() {
@@ -86,9 +95,9 @@ class EventTree {
       for (uint32_t k = 0; k < count_[lev]; ++k)
         nodes_[offset_[lev] + k] = *least_of_four(&nodes_[offset_[lev - 1] + (size_t(k) << 2)]);
   }
-  template <class TimeOf>
-  void build(const TimeOf& time_of) {
-    build_pairs(0, pairs(), time_of);
+  template <class LeafOf>
+  void build(const LeafOf& leaf_of) {
+    build_pairs(0, pairs(), leaf_of);
     build_upper();
   }
   size_t bytes() const { return nodes_.capacity() * sizeof(Node); }
@@ -96,11 +105,14 @@ class EventTree {
  private:
   struct alignas(16) Node {
     double time;
-    uint32_t leaf, pad;
+    uint32_t leaf, aux;
   };
+  static bool same(const Node& a, const Node& b) {
+    return a.time == b.time && a.leaf == b.leaf && a.aux == b.aux;
+  }
   const Node& root() const { return nodes_[offset_[levels_ - 1]]; }
-  static Node least_of_pair(uint32_t k, double t0, double t1) {
-    return t1 < t0 ? Node{t1, 2 * k + 1, 0} : Node{t0, 2 * k, 0};
+  static Node least_of_pair(uint32_t k, const Leaf& a, const Leaf& b) {
+    return b.time < a.time ? Node{b.time, 2 * k + 1, b.aux} : Node{a.time, 2 * k, a.aux};
   }
   // The first of the earliest of four siblings.
   static const Node* least_of_four(const Node* c) {

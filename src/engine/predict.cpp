@@ -134,7 +134,7 @@ void Engine::predict_crossing(uint32_t i) {
 }
 
 void Engine::schedule(uint32_t i) {
-  tree_.update(i, leaf_time(i), leaf_time(i ^ 1));  // i ^ 1: its sibling, on the same line
+  tree_.update(i, calendar_leaf(i), calendar_leaf(i ^ 1));  // i ^ 1: its sibling, same line
 }
 
 }  // namespace grangas

@@ -363,7 +363,7 @@ void Engine::rebuild() {
   pool_->run(chunks, [&](unsigned c) {
     tree_.build_pairs(uint32_t(uint64_t(pairs) * c / chunks),
                       uint32_t(uint64_t(pairs) * (c + 1) / chunks),
-                      [this](uint32_t k) { return leaf_time(k); });
+                      [this](uint32_t k) { return calendar_leaf(k); });
   });
   tree_.build_upper();
   // Without global kicks a batch comes only at the start of a segment (every reorder interval,
