@@ -69,6 +69,7 @@ void Engine::predict_cells(uint32_t i, int axis, int dir, uint32_t skip) {
       if (tc < best) {
         best = tc;
         partner = j;
+        __builtin_prefetch(&ev_[j]);  // its stamp is read at the end
       }
     }
   };
