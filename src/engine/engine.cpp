@@ -265,7 +265,7 @@ void Engine::system_event(double t) {
     global_kick(t, step);
   else
     few_kicks(t, step);
-  tree_.update(n_, calendar_leaf(n_), calendar_leaf(n_ ^ 1));
+  tree_.update(n_, calendar_leaves());
 }
 
 void Engine::check_collapse() {

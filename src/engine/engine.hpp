@@ -184,18 +184,19 @@ class Engine {
   // Calendar leaf k: particle k's earlier event and, if it is a collision (run_events()
   // collides when t_coll <= t_cross), its partner as the word (else n_); for k = n_ the
   // system's (the next kick; kNever without forcing, whatever a restored state's unchecked
-  // next_kick_ says). Past the last leaf kNever (the calendar's missing sibling).
+  // next_kick_ says).
   EventTree::Leaf calendar_leaf(uint32_t k) const {
     if (k < n_) {
       const Event& e = ev_[k];
       return e.t_coll <= e.t_cross ? EventTree::Leaf{e.t_coll, e.partner}
                                    : EventTree::Leaf{e.t_cross, n_};
     }
-    return {k == n_ && forcing_ ? next_kick_ : EventTree::kNever, n_};
+    return {forcing_ ? next_kick_ : EventTree::kNever, n_};
   }
-  void build_calendar() {
-    tree_.build([this](uint32_t k) { return calendar_leaf(k); });
+  auto calendar_leaves() const {
+    return [this](uint32_t k) { return calendar_leaf(k); };
   }
+  void build_calendar() { tree_.build(calendar_leaves()); }
   // batches (rebuild.cpp)
   void sync_all(double t);
 

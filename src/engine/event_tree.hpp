@@ -2,8 +2,8 @@
 // 4-ary above.
 //
 // One leaf per particle (its single pending event) plus one leaf for the system
-// (kicks, stop). The tree keeps no leaf times: the caller owns them (the engine's events) and
-// hands over a leaf's time with its sibling's, leaves 2k and 2k + 1 being siblings. The
+// (kicks). The tree keeps no leaf times: the caller owns them (the engine's events) and
+// gives them through leaf_of(leaf), read for a leaf and its sibling (2k and 2k + 1). The
 // engine's events are 32 bytes, so a pair of siblings is one cache line, the one it has just
 // written: an update reads no cold line for the bottom level. Above it each node keeps the
 // earliest (time, leaf) below it; a node's four children are one aligned 64-byte line. An
@@ -52,8 +52,10 @@ class EventTree {
       total += pad4(count_[k]);
     }
     nodes_.assign(total, Node{kNever, 0, 0});  // (aux 0 is a valid word: only a hint)
+    // All leaves kNever, as build() would make them (the root is then leaf 0).
+    for (uint32_t k = 0; k < count_[1]; ++k) nodes_[offset_[1] + k].leaf = 2 * k;
+    build_upper();
   }
-  uint32_t leaves() const { return leaves_; }
   // The one line an update of `leaf` reads that its caller has not just touched: its level-1
   // node's group (3.8 MB at the paper's N, so out of cache).
   void prefetch(uint32_t leaf) const { __builtin_prefetch(&nodes_[offset_[1] + (leaf >> 1)]); }
@@ -61,11 +63,12 @@ class EventTree {
   double top_time() const { return root().time; }
   uint32_t top_aux() const { return root().aux; }
 
-  // Leaf `leaf` is now `self`; its sibling (leaf ^ 1) is `sibling` (time kNever past the end).
-  void update(uint32_t leaf, const Leaf& self, const Leaf& sibling) {
+  // Leaf `leaf` changed: its pair's node from leaf_of (of it and its sibling), then the path.
+  template <class LeafOf>
+  void update(uint32_t leaf, const LeafOf& leaf_of) {
     uint32_t k = leaf >> 1;
     {  // level 1 from the pair
-      const Node best = least_of_pair(k, leaf & 1 ? sibling : self, leaf & 1 ? self : sibling);
+      const Node best = pair_node(k, leaf_of);
       Node& nd = nodes_[offset_[1] + k];
       if (same(nd, best)) return;
       nd = best;
@@ -84,11 +87,7 @@ class EventTree {
   uint32_t pairs() const { return count_[1]; }
   template <class LeafOf>
   void build_pairs(uint32_t k0, uint32_t k1, const LeafOf& leaf_of) {
-    for (uint32_t k = k0; k < k1; ++k) {
-      const uint32_t a = 2 * k, b = a + 1;
-      nodes_[offset_[1] + k] =
-          least_of_pair(k, leaf_of(a), b < leaves_ ? leaf_of(b) : Leaf{kNever, 0});
-    }
+    for (uint32_t k = k0; k < k1; ++k) nodes_[offset_[1] + k] = pair_node(k, leaf_of);
   }
   void build_upper() {
     for (uint32_t lev = 2; lev < levels_; ++lev)
@@ -110,8 +109,12 @@ class EventTree {
   static bool same(const Node& a, const Node& b) {
     return a.time == b.time && a.leaf == b.leaf && a.aux == b.aux;
   }
-  const Node& root() const { return nodes_[offset_[levels_ - 1]]; }
-  static Node least_of_pair(uint32_t k, const Leaf& a, const Leaf& b) {
+  const Node& root() const { return nodes_[offset_[levels_ - 1]]; }  // after resize()
+  // The earlier of leaves 2k and 2k + 1, the first of equal times (a missing 2k + 1: kNever).
+  template <class LeafOf>
+  Node pair_node(uint32_t k, const LeafOf& leaf_of) const {
+    const Leaf a = leaf_of(2 * k);
+    const Leaf b = 2 * k + 1 < leaves_ ? Leaf(leaf_of(2 * k + 1)) : Leaf{kNever, 0};
     return b.time < a.time ? Node{b.time, 2 * k + 1, b.aux} : Node{a.time, 2 * k, a.aux};
   }
   // The first of the earliest of four siblings.

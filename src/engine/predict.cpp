@@ -135,7 +135,7 @@ void Engine::predict_crossing(uint32_t i) {
 }
 
 void Engine::schedule(uint32_t i) {
-  tree_.update(i, calendar_leaf(i), calendar_leaf(i ^ 1));  // i ^ 1: its sibling, same line
+  tree_.update(i, calendar_leaves());  // reads i's sibling too: the same line of ev_
 }
 
 }  // namespace grangas

@@ -362,8 +362,7 @@ void Engine::rebuild() {
   const uint32_t pairs = tree_.pairs();
   pool_->run(chunks, [&](unsigned c) {
     tree_.build_pairs(uint32_t(uint64_t(pairs) * c / chunks),
-                      uint32_t(uint64_t(pairs) * (c + 1) / chunks),
-                      [this](uint32_t k) { return calendar_leaf(k); });
+                      uint32_t(uint64_t(pairs) * (c + 1) / chunks), calendar_leaves());
   });
   tree_.build_upper();
   // Without global kicks a batch comes only at the start of a segment (every reorder interval,

@@ -30,11 +30,12 @@ void expect_root(const EventTree& tree, const std::vector<Leaf>& e, const char* 
   ASSERT_EQ(tree.top_aux(), e[w].aux) << when;
 }
 
-// Sizes around the 4-ary levels' edges (1, a single leaf; 4^k and 4^k +- 1), times drawn
-// from a few values so that ties are common, updates that keep, raise and lower the root.
+// Sizes around the levels' edges (1, a single leaf; the level count changes between 2 4^k
+// and 2 4^k + 1 leaves; odd sizes lack a last sibling), times drawn from a few values so that
+// ties are common, updates that keep, raise and lower the root.
 TEST(EventTree, RootIsTheLeastTimeTheFirstLeafOfItAndItsWord) {
   std::mt19937_64 rng(20261222);
-  for (uint32_t n : {1u, 2u, 3u, 4u, 5u, 15u, 16u, 17u, 63u, 64u, 65u, 1000u, 4097u}) {
+  for (uint32_t n : {1u, 2u, 3u, 4u, 5u, 8u, 9u, 17u, 32u, 33u, 128u, 129u, 1000u, 2048u, 2049u}) {
     SCOPED_TRACE(n);
     EventTree tree;
     tree.resize(n);
@@ -45,17 +46,18 @@ TEST(EventTree, RootIsTheLeastTimeTheFirstLeafOfItAndItsWord) {
       const uint32_t v = value(rng);
       return v == 7 ? EventTree::kNever : 0.25 * v;
     };
-    // A bulk load (as the batch does), then single updates (as the event loop does), the
-    // caller giving each leaf's time with its sibling's (kNever past the end).
+    // A bulk load (as the batch does), then single updates (as the event loop does); the tree
+    // reads each leaf from the caller, a changed one with its sibling.
     for (uint32_t k = 0; k < n; ++k) e[k] = Leaf{draw_time(), word(rng)};
-    tree.build([&](uint32_t k) { return e[k]; });
+    const auto leaf_of = [&](uint32_t k) { return e[k]; };
+    tree.build(leaf_of);
     expect_root(tree, e, "built");
     for (int step = 0; step < 4000; ++step) {
       // Half of the updates hit the root's own leaf, as the event loop's do.
       const uint32_t k = step % 2 ? tree.top() : leaf(rng);
       // Sometimes the time it had with a new word: the word alone must still propagate.
       e[k] = Leaf{step % 7 == 0 ? e[k].time : draw_time(), word(rng)};
-      tree.update(k, e[k], (k ^ 1) < n ? e[k ^ 1] : Leaf{EventTree::kNever, 0});
+      tree.update(k, leaf_of);
       expect_root(tree, e, "updated");
     }
   }
