@@ -52,6 +52,7 @@ TEST(EventTree, RootIsTheLeastTimeTheFirstLeafOfItAndItsWord) {
     const auto leaf_of = [&](uint32_t k) { return e[k]; };
     tree.build(leaf_of);
     expect_root(tree, e, "built");
+    if (HasFatalFailure()) return;
     for (int step = 0; step < 4000; ++step) {
       // Half of the updates hit the root's own leaf, as the event loop's do.
       const uint32_t k = step % 2 ? tree.top() : leaf(rng);
@@ -59,6 +60,7 @@ TEST(EventTree, RootIsTheLeastTimeTheFirstLeafOfItAndItsWord) {
       e[k] = Leaf{step % 7 == 0 ? e[k].time : draw_time(), word(rng)};
       tree.update(k, leaf_of);
       expect_root(tree, e, "updated");
+      if (HasFatalFailure()) return;  // a wrong root may name a leaf past the end
     }
   }
 }
