@@ -36,7 +36,6 @@ class EventTree {
   void resize(uint32_t leaves) {
     // Level 1: one node per pair of leaves; level k > 1: ceil(size(k-1) / 4) nodes; each
     // array padded to a multiple of 4 so that every group of 4 is complete.
-    leaves_ = leaves;
     count_.assign(1, leaves);
     uint32_t c = (leaves + 1) / 2;
     count_.push_back(c);
@@ -114,7 +113,7 @@ class EventTree {
   template <class LeafOf>
   Node pair_node(uint32_t k, const LeafOf& leaf_of) const {
     const Leaf a = leaf_of(2 * k);
-    const Leaf b = 2 * k + 1 < leaves_ ? Leaf(leaf_of(2 * k + 1)) : Leaf{kNever, 0};
+    const Leaf b = 2 * k + 1 < count_[0] ? Leaf(leaf_of(2 * k + 1)) : Leaf{kNever, 0};
     return b.time < a.time ? Node{b.time, 2 * k + 1, b.aux} : Node{a.time, 2 * k, a.aux};
   }
   // The first of the earliest of four siblings.
@@ -127,8 +126,7 @@ class EventTree {
   }
   static size_t pad4(size_t n) { return (n + 3) & ~size_t(3); }
 
-  uint32_t leaves_ = 0;
-  std::vector<uint32_t> count_;
+  std::vector<uint32_t> count_;  // nodes per level; count_[0]: the leaves
   std::vector<size_t> offset_;
   uint32_t levels_ = 0;
   std::vector<Node, detail::HugeAlloc<Node>> nodes_;

@@ -13,9 +13,9 @@
 namespace grangas {
 namespace {
 
-// The root the tree must show: the first leaf of the least time (kNever if all are).
 using Leaf = EventTree::Leaf;
 
+// The root the tree must show: the first leaf of the least time (kNever if all are).
 uint32_t least(const std::vector<Leaf>& e) {
   uint32_t w = 0;
   for (uint32_t k = 1; k < e.size(); ++k)
