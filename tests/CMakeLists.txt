@@ -32,7 +32,7 @@ function(grangas_add_test NAME)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${f})
 endfunction()
 
-foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python
+foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python validation
              scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -30,9 +30,6 @@ def _reproduce_parser(sub):
 
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] == ["reproduction"]:  # the reproduction table (docs/reproduction/README.md)
-        from grangas_plots.reproduction import main as reproduction_main
-        return reproduction_main(argv[1:])
     parser = argparse.ArgumentParser(prog="grangas_plots")
     sub = parser.add_subparsers(dest="command", required=True)
     _figures_parser(sub)

@@ -1,5 +1,5 @@
-"""docs/reproduction/assemble_full.sh, the exact commands behind the committed full-scale
-tables: on a copy of docs/reproduction and two tiny runs named like full-scale points, its
+"""validation/assemble_full.sh, the exact commands behind the committed full-scale
+tables: on a copy of docs/reproduction and validation/ and two tiny runs named like full-scale points, its
 `tables` step joins the runs into full_table.csv, regenerates table_full.md, the README's run
 table (the verbatim-quote test then passes on the copy), the transient and mode tables and the
 figures."""
@@ -12,8 +12,8 @@ import sys
 from pathlib import Path
 
 import grangas
-from grangas_plots import reproduction
-from grangas_plots.reproduction_data import read_table
+from grangas_validation import cli as reproduction
+from grangas_validation.data import read_table
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -21,6 +21,8 @@ ROOT = Path(__file__).resolve().parents[2]
 def test_tables_step_regenerates_everything_from_the_runs(exe, tmp_path):
     repo = tmp_path / "repo"
     shutil.copytree(ROOT / "docs" / "reproduction", repo / "docs" / "reproduction")
+    shutil.copytree(ROOT / "validation", repo / "validation",
+                    ignore=shutil.ignore_patterns("__pycache__"))
     cfg = {"system": {"n_particles": 500, "restitution": 0.5, "volume_fraction": 0.2},
            "run": {"data_sets": 8, "equilibration": 5, "data_set_interval": 5, "seed": 4},
            "measure": {"threads": 1, "correlations": True}}
@@ -34,7 +36,7 @@ def test_tables_step_regenerates_everything_from_the_runs(exe, tmp_path):
     env = dict(os.environ, PYTHON=sys.executable, PYTHONPATH=path)
     exe = os.path.abspath(exe)
     # The output root of `run`, as `reproduce --full` leaves it: the script finds the runs.
-    p = subprocess.run(["bash", str(repo / "docs/reproduction/assemble_full.sh"), "tables", exe,
+    p = subprocess.run(["bash", str(repo / "validation/assemble_full.sh"), "tables", exe,
                         str(runs)],
                        cwd=repo, env=env, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
@@ -63,7 +65,7 @@ def test_tables_step_regenerates_everything_from_the_runs(exe, tmp_path):
     assert list((here / "full_figures").glob("*.png"))
     # Nothing that is not a run directory: one clear line, exit 2, nothing touched.
     before = (here / "full_table.csv").read_text()
-    p = subprocess.run(["bash", str(repo / "docs/reproduction/assemble_full.sh"), "tables", exe,
+    p = subprocess.run(["bash", str(repo / "validation/assemble_full.sh"), "tables", exe,
                         str(tmp_path / "nothing")], cwd=repo, env=env, capture_output=True,
                        text=True)
     assert p.returncode == 2 and "no run directory" in p.stderr

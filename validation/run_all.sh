@@ -1,8 +1,8 @@
 #!/bin/bash
-# The runs behind docs/reproduction/ (issue 12), niced; OUT is scratch space (only the tables
-# made from it are committed, docs/reproduction/README.md). Estimated ~25 CPU-minutes. (In the
-# session that made the tables, step 1 ran alongside steps 2-4, each started by hand.)
-#   bash docs/reproduction/run_all.sh GRANGAS_EXE OUT
+# The runs behind docs/reproduction/ apart from the full-scale set (assemble_full.sh), niced;
+# OUT is scratch space (only the tables made from it are committed, docs/reproduction/README.md).
+# Estimated ~25 CPU-minutes; step 1 may run alongside steps 2-4.
+#   bash validation/run_all.sh GRANGAS_EXE OUT
 set -eu
 exe=$1 out=$2 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$out"

@@ -2,7 +2,7 @@
 exponent alpha of <v1|| v2||> ~ r^-(1+alpha) from the per-data-set arrays of results.h5, and the
 same numbers over the data sets after a transient is discarded (docs/reproduction/README.md).
 
-    python3 -m grangas_plots reproduction transient RUN_DIR... [--blocks 5] [--skip K] --out F.md
+    python3 -m grangas_validation transient RUN_DIR... [--blocks 5] [--skip K] --out F.md
 
 The summary's numbers average every data set. In the paper's 105.3 sigma box at 5 nu_0 the
 slowest shear mode relaxes over ~1 / (nu_s k_min^2) ~ 10^2 collision times, longer than the

@@ -1,5 +1,5 @@
 """The paper's quantitative statements, each checked against a table of runs
-(reproduction_data.Row): every function returns the table line(s) — statement, where in the
+(data.Row): every function returns the table line(s) — statement, where in the
 paper, the paper's value as read from it, grangas's value ± standard error, verdict — or a line
 saying what the table lacks. Verdicts: "agrees" when grangas is within 2 standard errors of
 the paper's value widened by how precisely the value can be read from the paper; "disagrees"

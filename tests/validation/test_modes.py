@@ -1,4 +1,4 @@
-"""The mode energies of python/grangas_plots/reproduction_modes.py: an imposed shear wave gives
+"""The mode energies of validation/grangas_validation/modes.py: an imposed shear wave gives
 its exact transverse energy, random (equilibrium-like) velocities give the equipartition level
 1 within its statistical error, and the modes of a shell are one of each +-k pair."""
 import math
@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from grangas_plots import reproduction_modes as rm
+from grangas_validation import modes as rm
 
 
 def test_shells_count_one_of_each_pair():

@@ -46,7 +46,7 @@ def _run_dirs(root, depth=3):
 
 def alpha_jackknife(r, sets, window):
     """(alpha, its standard error) of the mean over data sets of the curves `sets`
-    (M x shells), fitted as the summary is (reproduction_transient.alpha_of_sets). The fit's
+    (M x shells), fitted as the summary is (transient.alpha_of_sets). The fit's
     own error assumes independent shells and data sets; the delete-one jackknife over data sets
     does not assume independent shells. Data sets are correlated through the slow shear modes,
     so the jackknife error is multiplied by sqrt(2 tau_int), tau_int from the blocking analysis
@@ -54,7 +54,7 @@ def alpha_jackknife(r, sets, window):
     10-100 there: the curve is not a pure power law over the window, a systematic that neither
     error contains."""
     from grangas import measure
-    from grangas_plots.reproduction_transient import alpha_of_sets, power_law
+    from grangas_validation.transient import alpha_of_sets, power_law
 
     def alpha(c):
         return alpha_of_sets(r, c, window)[0]
@@ -82,7 +82,7 @@ def _alpha_halves(run):
     Empty without per-set correlations."""
     if not (run / "results.h5").is_file():
         return {}
-    from grangas_plots.reproduction_transient import per_set
+    from grangas_validation.transient import per_set
     d = per_set(run)
     m = len(d["T"])
     if "par" not in d or m < 8:

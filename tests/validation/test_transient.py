@@ -1,4 +1,4 @@
-"""The transient table (python/grangas_plots/reproduction_transient.py): its power-law fit is the
+"""The transient table (validation/grangas_validation/transient.py): its power-law fit is the
 summary's (src/measure/fits.cpp through grangas.measure) — exact on an exact power law, and over
 all data sets of a real run it gives the summary's alpha; its T and a2 over all data sets are the
 summary's means with the summary's blocking standard errors."""
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import grangas
-from grangas_plots import reproduction_transient as tr
+from grangas_validation import transient as tr
 
 
 def test_power_law_is_exact_on_an_exact_power_law():
@@ -44,7 +44,7 @@ def test_all_data_sets_give_the_summary(tmp_path):
     assert all_sets["alpha"][1] == pytest.approx(c["alpha_err"], rel=1e-6)
     text = tr.table([tmp_path / "r"], blocks=3, skip=2)
     assert text.count("\n| r |") == 5 and "(all)" in text and "3–6 (steady)" in text
-    from grangas_plots import reproduction
+    from grangas_validation import cli as reproduction
     out = tmp_path / "transient.md"
     assert reproduction.main(["transient", str(tmp_path / "r"), "--blocks", "3", "--skip", "2",
                               "--out", str(out)]) == 0
@@ -54,7 +54,7 @@ def test_all_data_sets_give_the_summary(tmp_path):
 def _jackknife_replicas(phi, sets, reps, seed, step=0.25):
     """alpha and its jackknife error over `reps` replicas of `sets` curves 0.2 r^-1.4 with 4 %
     noise per shell, AR(1)-correlated from set to set with coefficient phi."""
-    from grangas_plots.reproduction_data import alpha_jackknife
+    from grangas_validation.data import alpha_jackknife
     rng = np.random.default_rng(seed)
     r = np.arange(1.0, 30.0, step)
     y = 0.2 * r ** -1.4

@@ -1,4 +1,4 @@
-"""The density scan of the reproduction (issue 12): a2(nu) of MD at fixed e, extrapolated to
+"""The density scan of the reproduction: a2(nu) of MD at fixed e, extrapolated to
 nu -> 0 and compared with the DSMC (the homogeneous Enskog-Boltzmann equation, whose a2 does not
 depend on nu) and the two-term Sonine theory (Eq. 12 and its a3 extension, docs/theory.md).
 
@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from grangas_plots.reproduction_claims import NU0, fmt, line, weighted_fit
+from grangas_validation.claims import NU0, fmt, line, weighted_fit
 
 
 def finite_n_bias(n):

@@ -3,7 +3,7 @@ j_k = sum_i v_i exp(-i k.r_i) of a run's final state (final.h5), split into the 
 part (along k: sound) and the transverse part (shear), over the equipartition level N T per
 component that an equilibrium fluid has at every k (docs/reproduction/README.md).
 
-    python3 -m grangas_plots reproduction modes RUN_DIR... --out F.md
+    python3 -m grangas_validation modes RUN_DIR... --out F.md
 
 A heated granular gas carries far more than N T in its long shear waves (van Noije, Ernst,
 Trizac & Pagonabarraga, PRE 59, 4326 (1999)); they relax slowly, over ~1 / (nu_s k^2), and

@@ -1,4 +1,4 @@
-"""The reproduction table (python/grangas_plots/reproduction*.py, docs/reproduction/README.md):
+"""The reproduction table (validation/grangas_validation, docs/reproduction/README.md):
 generated from the small committed fixture tables, its numbers are those the fixture implies
 (worked out by hand below), and the committed docs/reproduction/table.md is exactly what the
 committed tables give (so it cannot drift from the data)."""
@@ -9,14 +9,14 @@ from pathlib import Path
 
 import pytest
 
-from grangas_plots import reproduction
-from grangas_plots.reproduction_data import read_table
-from grangas_plots.reproduction_density import extrapolate, scan
+from grangas_validation import cli as reproduction
+from grangas_validation.data import read_table
+from grangas_validation.density import extrapolate, scan
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).resolve().parent / "data"
-PAPER = DATA / "reproduction_paper_set.csv"
-DENSITY = DATA / "reproduction_density.csv"
+PAPER = DATA / "paper_set.csv"
+DENSITY = DATA / "density.csv"
 
 
 def lines_of(tmp_path):
@@ -151,8 +151,8 @@ def test_collect_joins_run_directories_and_earlier_tables(tmp_path):
 def test_density_slope_verdicts():
     # A slope claimed positive: "agrees" above +2 se, "disagrees" below -2 se, and "not
     # resolved" in between (a slope of 1.5 se neither confirms nor contradicts the claim).
-    from grangas_plots.reproduction_claims import density_slopes
-    from grangas_plots.reproduction_data import Row
+    from grangas_validation.claims import density_slopes
+    from grangas_validation.data import Row
 
     def rows(slope):
         return [Row({"method": "md", "restitution": "0.1", "volume_fraction": str(nu),
@@ -170,8 +170,8 @@ def test_density_slope_verdicts():
 
 
 def test_alpha_verdict_weighs_whether_alpha_was_still_drifting():
-    from grangas_plots.reproduction_claims import NU_MAIN, alpha_range
-    from grangas_plots.reproduction_data import Row
+    from grangas_validation.claims import NU_MAIN, alpha_range
+    from grangas_validation.data import Row
 
     def run(e, first, second, se=0.01):
         return Row({"point": f"e{e}_5nu0", "method": "md", "restitution": str(e),

@@ -1,14 +1,16 @@
 #!/bin/bash
 # The full-scale set (docs/reproduction/README.md): its runs, then everything committed from them.
-#   bash docs/reproduction/assemble_full.sh run GRANGAS_EXE OUT [-j K]   # runs, resuming (hours)
-#   bash docs/reproduction/assemble_full.sh tables GRANGAS_EXE RUN_DIR...  # tables and figures
+#   bash validation/assemble_full.sh run GRANGAS_EXE OUT [-j K]   # runs, resuming (hours)
+#   bash validation/assemble_full.sh tables GRANGAS_EXE RUN_DIR...  # tables and figures
 # `run` is `grangas reproduce --full` without figures. `tables` joins the committed
 # full_table.csv with the run directories given (a newer run directory replaces its point's
-# row: sessions 4-7 ran the set on different days, docs/reproduction/README.md says which),
+# row: the set was run on different days and machines),
 # then regenerates table_full.md, the README's run table, transient_5nu0.md, modes_5nu0.md and
 # full_figures/. Run from the repository root; PYTHON (default /usr/bin/python3) needs numpy,
-# h5py and matplotlib, and PYTHONPATH must reach python/ and the built grangas module.
+# h5py and matplotlib, and PYTHONPATH must reach python/ and the built grangas module (the
+# package grangas_validation beside this script is added to it).
 set -eu
+export PYTHONPATH="$(cd "$(dirname "$0")" && pwd)${PYTHONPATH:+:$PYTHONPATH}"
 what=$1 exe=$2
 shift 2
 py=${PYTHON:-/usr/bin/python3}
@@ -31,11 +33,11 @@ case $what in
     done
     tmp=$(mktemp -d)
     trap 'rm -rf "$tmp"' EXIT
-    p="$py -m grangas_plots reproduction"
+    p="$py -m grangas_validation"
     $p collect $here/full_table.csv "${dirs[@]}" --out $here/full_table.csv
     dens="$here/density_scan/scan_e0.5.csv $here/density_scan/scan_e0.1.csv $here/density_scan/dsmc.csv"
     $p table --paper-set $here/full_table.csv --density $dens --out $here/table_full.md
-    # The run table quoted in README.md (checked verbatim by python.test_reproduction_table).
+    # The run table quoted in README.md (checked verbatim by validation.test_table).
     old=$($py -c "import json; print(' '.join(json.load(open('$here/table_sources.json'))['runs'].get('old_start', [])))")
     $p runs $here/full_table.csv --old-start $old --out "$tmp/runs.md"
     $py - "$here/README.md" "$tmp/runs.md" <<'PY'
