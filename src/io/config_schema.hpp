@@ -1,7 +1,7 @@
 // io/config_schema.hpp — every config key declared once: table, name, member, type, range, doc.
 //
 // The reader (config_tables.cpp), the TOML and JSON writers and the docs check
-// (tests/io/config_docs_test.cpp) are all derived from these tables. To add a key: add the
+// (tests/io/test_config_docs.cpp) are all derived from these tables. To add a key: add the
 // struct member (io/config.hpp or the module's parameter struct), then one line in its table
 // below. The default is the struct member's initial value; `expect` completes the type error
 // "table.key = v must be <expect>"; `check` gives the range and the wording of its error.

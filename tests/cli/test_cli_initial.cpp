@@ -1,4 +1,4 @@
-// tests/cli/cli_initial_test.cpp — bad system.initial files through the binary: one stderr line
+// tests/cli/test_cli_initial.cpp — bad system.initial files through the binary: one stderr line
 // naming the file and what is wrong, exit code 2, and no run directory written.
 #include <algorithm>
 #include <string>

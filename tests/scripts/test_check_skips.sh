@@ -3,7 +3,7 @@
 # all in the allow-list and fails one with an unlisted skip (SKIP_RETURN_CODE, a GoogleTest
 # "[  SKIPPED ]" line, a DISABLED test), a failure, an empty run, or an allow-list entry without
 # a reason. The JUnit files come from a real ctest run, so a change of ctest's format shows here.
-#   check_skips_test.sh PYTHON CHECK_SKIPS_PY CMAKE CTEST
+#   test_check_skips.sh PYTHON CHECK_SKIPS_PY CMAKE CTEST
 set -euo pipefail
 PY="$1" CHECK="$2" CMAKE="$3" CTEST="$4"
 work="$(mktemp -d)"

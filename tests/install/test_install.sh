@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/install/install_test.sh BUILD_DIR [PYTHON PYTHON_DIR] — installs the build into a
+# tests/install/test_install.sh BUILD_DIR [PYTHON PYTHON_DIR] — installs the build into a
 # temporary prefix and, from a directory outside the source tree, runs the installed `grangas run`
 # on a tiny config and `grangas figures` on its output; with PYTHON (the interpreter CMake found)
 # and PYTHON_DIR (GRANGAS_PYTHON_INSTALL_DIR, relative to the prefix) imports the installed
