@@ -3,7 +3,8 @@
 # under ASan + UBSan (scripts/asan.sh ci-more: the engine, io and run tests), then every test except
 # those labelled `long`.
 # A skipped test fails the run unless .ci/allowed-skips names it with a reason outside the
-# project's control (scripts/check-skips.py, whose count line is the last thing printed).
+# project's control (scripts/check-skips.py, whose count line is the last thing printed); before
+# it, the slowest 20 tests with their wall times (scripts/slowest-tests.py).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -15,6 +16,8 @@ cd build
 rc=0
 ctest -LE long --output-on-failure -j "$(nproc)" --timeout 600 \
   --output-junit "$PWD/ctest-junit.xml" || rc=$?
+# Per-test wall times stay in the log: the 20 slowest of both runs (a test grown slow shows).
+python3 ../scripts/slowest-tests.py --top 20 ../build-asan/ctest-junit.xml ctest-junit.xml || rc=1
 python3 ../scripts/check-skips.py ../.ci/allowed-skips ../build-asan/ctest-junit.xml \
   ctest-junit.xml || rc=1
 exit "$rc"

@@ -17,19 +17,11 @@
 #include <thread>
 #include <vector>
 
-#include "engine/engine.hpp"
 #include "util/test_util.hpp"  // fresh_run_dir, the fixture of these tests
 
 namespace grangas::testing_util {
 
 namespace fs = std::filesystem;
-
-// Whether the engine offers the resume hook (Engine::restore_stats); resume tests skip without.
-template <class E>
-concept CanRestoreStats = requires(E& e, const EngineStats& s) {
-  e.restore_stats(s);
-};
-inline constexpr bool kEngineCanResume = CanRestoreStats<Engine>;
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -59,7 +59,6 @@ class Resume : public ::testing::Test {
 };
 
 TEST_F(Resume, StoppedBySigtermThenResumedEqualsUninterrupted) {
-  if (!kEngineCanResume) GTEST_SKIP() << "the engine has no restore_stats() yet";
   const fs::path ref = reference(), out = dir_ / "stopped";
   const pid_t pid = spawn(run_args(out), dir_ / "stopped.log");
   // Stop once two checkpoints exist (checkpoint_seconds is tiny: one per boundary).
@@ -74,7 +73,6 @@ TEST_F(Resume, StoppedBySigtermThenResumedEqualsUninterrupted) {
 }
 
 TEST_F(Resume, KilledAtRandomMomentsThenResumedEqualsUninterrupted) {
-  if (!kEngineCanResume) GTEST_SKIP() << "the engine has no restore_stats() yet";
   const auto t0 = std::chrono::steady_clock::now();
   const fs::path ref = reference(), out = dir_ / "killed";
   const double full = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -116,7 +114,6 @@ TEST_F(Resume, AllCheckpointsDamagedIsRefusedAndNothingChanges) {
 }
 
 TEST_F(Resume, DamagedNewestCheckpointFallsBackToThePreviousOne) {
-  if (!kEngineCanResume) GTEST_SKIP() << "the engine has no restore_stats() yet";
   const fs::path ref = reference(), out = dir_ / "fallback";
   const pid_t pid = spawn(run_args(out), dir_ / "fallback.log");
   ASSERT_TRUE(wait_for_file(out / "checkpoint.prev.bin", pid, 60));

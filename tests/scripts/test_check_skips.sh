@@ -3,6 +3,7 @@
 # all in the allow-list and fails one with an unlisted skip (SKIP_RETURN_CODE, a GoogleTest
 # "[  SKIPPED ]" line, a DISABLED test), a failure, an empty run, or an allow-list entry without
 # a reason. The JUnit files come from a real ctest run, so a change of ctest's format shows here.
+# And scripts/slowest-tests.py (beside check-skips.py) names a test that sleeps 1 s first.
 #   test_check_skips.sh PYTHON CHECK_SKIPS_PY CMAKE CTEST
 set -euo pipefail
 PY="$1" CHECK="$2" CMAKE="$3" CTEST="$4"
@@ -40,6 +41,8 @@ set_tests_properties(Fake.Off PROPERTIES DISABLED TRUE)"
 make_run failed "$PASS
 add_test(NAME Fake.Broken COMMAND sh -c \"exit 1\")"
 make_run empty ""
+make_run timed "$PASS
+add_test(NAME Fake.Slow COMMAND sh -c \"sleep 1\")"
 
 printf '# comment\nFake.RootSkip root ignores permissions  # trailing comment\n\n' >"$work/allow"
 printf 'Fake.RootSkip\n' >"$work/noreason"
@@ -55,5 +58,13 @@ expect 1 "a missing JUnit file fails" "$work/allow" "$work/missing.xml"
 expect 1 "an allow-list line without a reason fails" "$work/noreason" "$work/listed.xml"
 grep -q "Suite.NeedsMpirun SKIPPED" <("$PY" "$CHECK" "$work/allow" "$work/gtest.xml" || true) ||
   { echo "FAIL: the unlisted skip is not named"; fails=$((fails + 1)); }
+# The durations: the sleeping test first, with its second (ctest's JUnit time attribute).
+SLOWEST="$(dirname "$CHECK")/slowest-tests.py"
+"$PY" "$SLOWEST" --top 1 "$work/timed.xml" >"$work/slow.txt" 2>&1 || true
+if grep -Eq '^ +(1|2)\.[0-9]+ s  Fake.Slow' "$work/slow.txt" && ! grep -q Fake.Pass "$work/slow.txt"; then
+  echo "ok: slowest-tests names the slow test: $(tail -1 "$work/slow.txt")"
+else
+  echo "FAIL: slowest-tests"; sed 's/^/  | /' "$work/slow.txt"; fails=$((fails + 1))
+fi
 [ "$fails" -eq 0 ] || { echo "$fails case(s) failed"; exit 1; }
 echo "check-skips: every case as expected"

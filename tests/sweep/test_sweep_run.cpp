@@ -1,10 +1,12 @@
 // Whole sweeps of the grangas binary: the table of a serial sweep, of one with -j 2 and of
-// one under `mpirun -np 2` agree byte for byte; a failing point is recorded and the others finish; an
-// interrupted sweep continues without redoing finished points; bad input exits 2 and writes
+// one under `mpirun -np 2` agree byte for byte; a failing point is recorded and the others finish;
+// an interrupted sweep continues without redoing finished points; bad input exits 2 and writes
 // nothing; --slurm prepares points that `grangas run` accepts; replicas pool their data sets
 // and give the same run on threads and on MPI ranks.
+#include <fcntl.h>
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <cstdlib>
 
 #include "checkpoint/process_util.hpp"
@@ -106,19 +108,72 @@ TEST_F(Sweep, AFailingPointIsRecordedAndTheOthersFinish) {
   EXPECT_EQ(csv.find("pending"), std::string::npos) << csv;
 }
 
+// Starts `args` with stdout to `log` and stderr into a pipe filled to the brim beforehand, so
+// that the child's first write to stderr blocks until the test reads the pipe (*read_end).
+pid_t spawn_held(const std::vector<std::string>& args, const fs::path& log, int* read_end) {
+  int fd[2];
+  if (::pipe(fd) != 0) return -1;
+  ::fcntl(fd[1], F_SETFL, O_NONBLOCK);
+  const std::string page(4096, '.');
+  while (::write(fd[1], page.data(), page.size()) > 0) {
+  }
+  while (::write(fd[1], ".", 1) > 0) {  // the last bytes of a partly filled page
+  }
+  ::fcntl(fd[1], F_SETFL, 0);  // the child's writes block (the flag is shared with it)
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    FILE* f = std::fopen(log.c_str(), "a");
+    if (f) ::dup2(fileno(f), 1);
+    ::dup2(fd[1], 2);
+    ::close(fd[0]);
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  ::close(fd[1]);
+  *read_end = fd[0];
+  return pid;
+}
+
+// Reads the pipe to its end (the child's exit); returns what followed the filler.
+std::string drain(int fd) {
+  std::string all;
+  char buf[4096];
+  for (ssize_t n; (n = ::read(fd, buf, sizeof buf)) != 0;)
+    if (n > 0)
+      all.append(buf, size_t(n));
+    else if (errno != EINTR)
+      break;
+  ::close(fd);
+  return all.substr(std::min(all.size(), all.find_first_not_of('.')));
+}
+
+// The serial sweep's first line on stderr is that of its first finished point (the runs in a
+// sweep are quiet), so with stderr held full the sweep stops right after writing that point's
+// table row, before the next point starts: the signal sent then is honoured between points on
+// any machine, however fast the points are (no race with the sweep's end).
 TEST_F(Sweep, InterruptedSweepContinuesWithoutRedoingFinishedPoints) {
   const fs::path ref = dir_ / "ref", out = dir_ / "out";
   ASSERT_EQ(run(sweep_args(ref), dir_ / "ref.log"), 0);
-  const pid_t pid = spawn(sweep_args(out), dir_ / "out.log");
-  ASSERT_TRUE(wait_for_file(out / kPoints[0] / "summary.json", pid, 60));
-  ::kill(pid, SIGTERM);
+  std::vector<std::string> loud = sweep_args(out);
+  loud.pop_back();  // no --quiet: the line per finished point is what holds the sweep
+  int err = -1;
+  const pid_t pid = spawn_held(loud, dir_ / "out.log", &err);
+  ASSERT_GT(pid, 0);
+  const bool first_done = wait_for_file(out / kPoints[0] / "summary.json", pid, 60);
+  if (first_done) ::kill(pid, SIGTERM);
+  const std::string stderr_text = drain(err);
+  ASSERT_TRUE(first_done) << stderr_text;
   const int code = wait_exit(pid);
-  if (code == 0) GTEST_SKIP() << "the sweep finished before the signal";
-  EXPECT_EQ(code, 143) << slurp(dir_ / "out.log");
+  EXPECT_EQ(code, 143) << stderr_text;
+  EXPECT_NE(stderr_text.find(std::string(kPoints[0]) + ": ok"), std::string::npos) << stderr_text;
+  EXPECT_NE(stderr_text.find("interrupted by SIGTERM"), std::string::npos) << stderr_text;
+  EXPECT_FALSE(fs::exists(out / kPoints[1])) << "the next point was started after the signal";
   EXPECT_NE(slurp(out / "sweep.csv").find("pending"), std::string::npos);
   const auto t0 = fs::last_write_time(out / kPoints[0] / "summary.json");
   const std::string log0 = slurp(out / kPoints[0] / "run.log");
-  if (!kEngineCanResume) GTEST_SKIP() << "the engine has no restore_stats() yet";
   EXPECT_EQ(run(sweep_args(out), dir_ / "again.log"), 0) << slurp(dir_ / "again.log");
   EXPECT_EQ(fs::last_write_time(out / kPoints[0] / "summary.json"), t0);
   EXPECT_EQ(slurp(out / kPoints[0] / "run.log"), log0);
