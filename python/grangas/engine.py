@@ -66,8 +66,13 @@ class Engine:
         return cls(positions, velocities, config=cfg)
 
     def advance_to(self, t):
-        """Processes every event before t, then brings all particles to time t."""
-        self._e.advance_to(float(t))
+        """Processes every event before t, then brings all particles to time t.
+
+        InputError unless t is finite, not before ``time`` and within the end the engine's
+        double-precision clock resolves (2^52 1e-4 / N mean collision times)."""
+        t = float(t)
+        core.check_advance_to(self.time, t, self.plan["collision_time"], len(self))
+        self._e.advance_to(t)
         return self
 
     @property

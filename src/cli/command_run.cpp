@@ -18,6 +18,8 @@
 #include "cli/out_dir.hpp"
 #include "core/errors.hpp"
 #include "io/config.hpp"
+#include "run/memory_estimate.hpp"
+#include "run/plan_checks.hpp"
 #include "run/run.hpp"
 #include "run/stop.hpp"
 #include "sweep/mpi_run.hpp"
@@ -58,7 +60,21 @@ int run_command(const RunArgs& args) {
   }
   const Config config = load_config(args.config_path, args.overrides);
   if (args.dry_run) {
+    // The run's own validation (run/plan_checks.hpp); the memory estimate goes to stderr, so
+    // that stdout stays the resolved config.toml.
+    const RunCheckOptions check = run_check_options(config, 0, args.threads);
+    const RunPlan plan = validate_run(config, check);
+    const MemoryEstimate m =
+        estimate_memory(config, plan, check.replicas_at_once, check.engine_threads);
+    const MachineMemory have = machine_memory();
     fmt::print("{}", to_toml(config));
+    fmt::print(stderr,
+               "memory: about {} ({} per replica, {} at once: engine {}, FFT grid {}); "
+               "this machine has {} ({})\n",
+               format_bytes(m.total), format_bytes(m.replica), m.replicas_at_once,
+               format_bytes(m.engine), format_bytes(m.fft_grid),
+               have.available > 0 ? format_bytes(have.available) : std::string("an unknown amount"),
+               have.available > 0 ? have.source : std::string("no /proc/meminfo"));
     return kExitOk;
   }
   RunOptions options;

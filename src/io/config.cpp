@@ -175,7 +175,14 @@ void resolve_initial(const SystemGiven& g, SystemConfig& s) {
     refuse("system.n_particles", std::to_string(*g.n_particles), fmt::format("{} particles", n));
   if (g.box_length && *g.box_length != l)
     refuse("system.box_length", format_number(*g.box_length), "box " + format_number(l));
-  if (g.volume_fraction && *g.volume_fraction != nu)
+  // The file holds L; nu = N pi / (6 L^3) is recomputed from it. The run that wrote the file
+  // had L = cbrt(N pi / (6 nu)): cbrt and the stored L are within 1 ulp, cubing triples that
+  // and the four products of N pi / (6 L^3) add one each, so the nu given to that run comes
+  // back within ~8 ulp (0.2 came back as 0.20000000000000018, 6.5 ulp). A relative 1e-14
+  // (45 ulp) accepts every such repetition; the config's values are written with 17 digits,
+  // so a nu that differs by more is a different one.
+  constexpr double kNuTolerance = 1e-14;
+  if (g.volume_fraction && !(std::fabs(*g.volume_fraction - nu) <= kNuTolerance * nu))
     refuse("system.volume_fraction", format_number(*g.volume_fraction),
            "volume fraction " + format_number(nu));
   s.n_particles = n;

@@ -25,6 +25,12 @@ namespace grangas::config_schema {
 inline constexpr int64_t kMaxParticles = 100'000'000;
 // Smallest box side, in particle diameters (minimum-image convention and cell list).
 inline constexpr double kMinBoxLength = 3.0;
+// Range of forcing.temperature. Hard spheres have no energy scale: T only sets the time unit
+// (speeds ~ T^1/2, every time ~ T^-1/2, F ~ T^3/2), so no physics bounds it, but the engine
+// forms products of these with N <= 1e8, L^2 and run lengths up to 1e15 tau. Within
+// [1e-100, 1e100] the most extreme of them, F ~ 1e-150 (times 1 - e^2 and nu) and 1e150,
+// stay normal doubles (1e-308 to 1e308) by over 100 orders of magnitude; 1e-300 gave F = 0.
+inline constexpr double kMinTemperature = 1e-100, kMaxTemperature = 1e100;
 
 // A single-key range and the wording of its one-line error (`v` is the value read):
 //   kInterval "K = v is outside the allowed range [lo, hi]<note>"   ('(' / ')' when open)
@@ -123,7 +129,10 @@ inline const Key<SystemConfig> kSystemKeys[] = {
 inline const Key<ForcingConfig> kForcingKeys[] = {
   {"kind", &ForcingConfig::kind, "one of: white_noise, none", one_of("white_noise, none"),
    "white_noise | none"},
-  {"temperature", &ForcingConfig::temperature, "a number > 0", above(0), "target T"},
+  {"temperature", &ForcingConfig::temperature, "a number in [1e-100, 1e100]",
+   closed(kMinTemperature, kMaxTemperature,
+          " (T only sets the time unit; outside it F or the times leave the double range)"),
+   "target T"},
   {"strength", &ForcingConfig::strength, "a number >= 0", at_least(0),
    "F of Eq. 3 (temperature not used for F)"},
   // The paper found the velocity distribution unchanged only for dt < 1/(5 nu_coll) (Sec. II).

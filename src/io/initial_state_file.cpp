@@ -241,7 +241,9 @@ InitialSpec parse_initial_spec(const std::string& spec) {
 InitialState read_initial_state(const std::string& spec) {
   const InitialSpec sp = parse_initial_spec(spec);
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(sp.path, ec)) fail(sp.path, "no such file");
+  if (std::filesystem::is_directory(sp.path, ec)) fail(sp.path, "is a directory, not a file");
+  if (!std::filesystem::is_regular_file(sp.path, ec))
+    fail(sp.path, std::filesystem::exists(sp.path, ec) ? "is not a regular file" : "no such file");
   std::ifstream probe(sp.path, std::ios::binary);
   char magic[8] = {};
   probe.read(magic, 8);

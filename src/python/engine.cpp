@@ -6,13 +6,16 @@
 
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <numeric>
+#include <string>
 
 #include "core/errors.hpp"
 #include "engine/initial_state.hpp"
 #include "io/config.hpp"
 #include "python/bindings.hpp"
 #include "run/plan.hpp"
+#include "run/plan_checks.hpp"
 
 namespace grangas::python {
 
@@ -87,8 +90,16 @@ void bind_engine(py::module_& m) {
       .def(py::init(&make_engine), py::arg("toml_text"), py::arg("positions"),
            py::arg("velocities"), py::arg("start_time") = 0.0, py::arg("kick_step") = 0)
       .def(
-          "advance_to", [](Engine& e, double t) { e.advance_to(t); }, py::arg("t"),
-          py::call_guard<py::gil_scoped_release>(),
+          "advance_to",
+          [](Engine& e, double t) {
+            // NaN or infinity never comes due: the call would run for ever (grangas.Engine
+            // checks the clock limit too, with the plan's tau: check_advance_to).
+            if (!std::isfinite(t))
+              throw InputError("Engine.advance_to(t = " + std::to_string(t) +
+                               "): t must be a finite time >= the engine's time");
+            e.advance_to(t);
+          },
+          py::arg("t"), py::call_guard<py::gil_scoped_release>(),
           "process every event before t, then bring all particles to time t")
       .def_property_readonly("time", &Engine::time)
       .def_property_readonly("size", &Engine::size)
@@ -113,6 +124,9 @@ void bind_engine(py::module_& m) {
         return from_vec3(maxwellian_velocities(n, t, seed));
       },
       py::arg("n"), py::arg("temperature"), py::arg("seed"));
+  m.def("check_advance_to", &check_advance_target, py::arg("now"), py::arg("t"),
+        py::arg("collision_time"), py::arg("n_particles"),
+        "InputError unless t is finite, >= now and within the clock limit of N particles");
   m.def(
       "plan",
       [](const std::string& toml_text) { return plan_dict(make_plan(parse_config(toml_text))); },

@@ -24,6 +24,7 @@
 #include "run/cooling.hpp"
 #include "run/extend.hpp"
 #include "run/plan.hpp"
+#include "run/plan_checks.hpp"
 #include "run/replica.hpp"
 #include "run/stop.hpp"
 #include "run/summary.hpp"
@@ -80,7 +81,7 @@ std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::pat
     warnings.push_back("warning: " + w + "; using the previous checkpoint");
   Config saved = parse_config(c->state.config_toml);
   saved.output = config.output;  // checkpoint and progress intervals may change on resume
-  saved.run.data_sets = config.run.data_sets;  // and the data sets may grow (run/extend.hpp)
+  saved.run.data_sets = config.run.data_sets;    // and the data sets may grow (run/extend.hpp)
   saved.engine.threads = config.engine.threads;  // so may the thread count (same results)
   if (!(saved == config) || c->state.replica != k || c->state.replicas != r)
     throw InputError(fmt::format("checkpoint '{}' belongs to another configuration than '{}'",
@@ -183,7 +184,9 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
 
 int run_dir(const Config& config, const RunOptions& options) {
   const fs::path dir = options.out_dir;
-  const RunPlan plan = make_plan(config);
+  // The one validation of run, --dry-run and sweeps (run/plan_checks.hpp), before any file.
+  const RunPlan plan =
+      validate_run(config, run_check_options(config, options.threads, options.engine_threads));
   // One process per run directory (and per replica directory, which mpirun ranks lock alone).
   const auto r = uint32_t(config.run.replicas);
   RunDirLock lock(dir);

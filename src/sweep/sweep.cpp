@@ -8,6 +8,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -16,6 +17,8 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
+#include "run/memory_estimate.hpp"
+#include "run/plan_checks.hpp"
 #include "run/stop.hpp"
 #include "sweep/mpi_run.hpp"
 #include "sweep/sweep_table.hpp"
@@ -43,6 +46,32 @@ void check_sweep_dir(const SweepSpec& spec, const std::string& out_dir) {
   if (!fs::is_empty(out_dir, ec))
     throw InputError(fmt::format(
         "--out '{}' is not empty and holds no sweep; choose another directory", out_dir));
+}
+
+// The `jobs` hungriest points run at once, each with its replicas at once (as run_dir shares
+// the cores, with the engine threads the worker below gives it): their sum must fit.
+void check_sweep_memory(const SweepSpec& spec, int jobs) {
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t at_once = std::clamp<size_t>(size_t(std::max(1, jobs)), 1, spec.points.size());
+  std::vector<std::pair<double, std::string>> need;
+  for (const SweepPoint& pt : spec.points) {
+    const int engine_threads =
+        at_once > 1 && pt.config.engine.threads == 0 ? int(std::max<size_t>(1, hw / at_once)) : 0;
+    const RunCheckOptions o = run_check_options(pt.config, 0, engine_threads);
+    const MemoryEstimate m =
+        estimate_memory(pt.config, make_plan(pt.config), o.replicas_at_once, o.engine_threads);
+    need.emplace_back(m.total, pt.name);
+  }
+  std::sort(need.begin(), need.end(), std::greater<>());
+  double total = 0;
+  for (size_t k = 0; k < at_once && k < need.size(); ++k) total += need[k].first;
+  const MachineMemory have = machine_memory();
+  if (have.available <= 0 || total <= have.available) return;
+  throw InputError(fmt::format(
+      "the sweep needs about {} of memory ({} point{} at once, the largest '{}' {}) but this "
+      "machine has {} ({}): run fewer points at once (-j) or make the points smaller",
+      format_bytes(total), at_once, at_once > 1 ? "s" : "", need[0].second,
+      format_bytes(need[0].first), format_bytes(have.available), have.source));
 }
 
 std::vector<PointOutcome> open_sweep_dir(const SweepSpec& spec, const std::string& out_dir) {
@@ -81,6 +110,7 @@ std::string point_line(const std::string& name, const PointOutcome& o, size_t do
 // the fraction their replicas report.
 int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   if (mpi_launched()) return run_sweep_mpi(spec, options);
+  check_sweep_memory(spec, options.jobs);
   std::vector<PointOutcome> rows = open_sweep_dir(spec, options.out_dir);
   std::vector<size_t> todo;
   for (size_t p = 0; p < rows.size(); ++p)

@@ -24,6 +24,9 @@ struct SweepOptions {
 // Refuses (InputError) a DIR that exists and holds something other than this sweep. Every
 // rank calls it before anything is written, so a bad --out fails everywhere alike.
 void check_sweep_dir(const SweepSpec& spec, const std::string& out_dir);
+// Refuses (InputError) a sweep whose `jobs` largest points at once do not fit in memory
+// (run/memory_estimate.hpp); run_sweep calls it before anything is written.
+void check_sweep_memory(const SweepSpec& spec, int jobs);
 // Writes DIR/sweep.toml and the table of what DIR already holds; returns the rows.
 std::vector<PointOutcome> open_sweep_dir(const SweepSpec& spec, const std::string& out_dir);
 

@@ -12,6 +12,7 @@
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
 #include "io/error_text.hpp"
+#include "run/plan_checks.hpp"
 
 namespace grangas {
 
@@ -181,6 +182,10 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
     if (pt.name.empty()) pt.name = "base";
     try {
       pt.config = parse_config(config_text, overrides);
+      // The run's own plan checks (run/plan_checks.hpp); memory is the sweep's (sweep.cpp).
+      RunCheckOptions check;
+      check.memory = false;
+      validate_run(pt.config, check);
     } catch (const InputError& e) {
       throw InputError(fmt::format("sweep point '{}': {}", quote_value(pt.name), e.what()));
     }

@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "cli/cli_fixture.hpp"
 #include "io/build_info.hpp"
 #include "io/config.hpp"
-
-#include "cli/cli_fixture.hpp"
 
 namespace {
 
@@ -110,14 +109,16 @@ TEST_F(Cli, RefusesAnOutDirThatHoldsARun) {
 }
 
 TEST_F(Cli, DryRunPrintsAConfigThatParsesBack) {
-  const Result r =
-      run({"run", "--dry-run", "--set", "system.n_particles=1001", "-s", "forcing.kind=none"});
+  // Without forcing the steady protocol needs an elastic gas (the run's own validation).
+  const std::vector<std::string> sets = {"system.n_particles=1001", "forcing.kind=none",
+                                         "system.restitution=1"};
+  const Result r = run({"run", "--dry-run", "--set", sets[0], "-s", sets[1], "-s", sets[2]});
   ASSERT_EQ(r.code, 0) << r.err;
   const grangas::Config c = grangas::parse_config(r.out);
   EXPECT_EQ(c.system.n_particles, 1001);
   EXPECT_EQ(c.forcing.kicked, 1000);
   EXPECT_EQ(c.forcing.kind, "none");
-  EXPECT_TRUE(c == grangas::parse_config("", {"system.n_particles=1001", "forcing.kind=none"}));
+  EXPECT_TRUE(c == grangas::parse_config("", sets));
   EXPECT_TRUE(fs::is_empty(dir_));  // wrote nothing
 }
 

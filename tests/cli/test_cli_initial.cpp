@@ -43,6 +43,21 @@ TEST_F(CliInitial, MissingFile) {
   expect_refused(dir_ / "nope.h5", "no such file");
 }
 
+TEST_F(CliInitial, ADirectoryIsNamedAsOne) {
+  fs::create_directories(dir_ / "state.h5");
+  expect_refused(dir_ / "state.h5", "is a directory");
+}
+
+// One speed of 1e300 made the kinetic energy infinite and the run hang at 0.0 %.
+TEST_F(CliInitial, AFarTooFastParticleIsRefused) {
+  write(dir_ / "fast.xyz",
+        "4\nLattice=\"9 0 0 0 9 0 0 0 9\" Properties=species:S:1:pos:R:3:velo:R:3 pbc=\"T T T\"\n"
+        "X 0.1 0.5 0.5 0.1 -0.2 0\nX 1.6 0.5 0.5 1e300 0 0\nX 3.1 0.5 0.5 0 0 0\n"
+        "X 4.6 0.5 0.5 0 0 0.1\n");
+  expect_refused(dir_ / "fast.xyz", "particle 1 has speed 1e+300 outside the allowed range [0, ",
+                 {"--set", "forcing.kind=none", "--set", "run.protocol=cooling"});
+}
+
 TEST_F(CliInitial, TruncatedHdf5) {
   write(dir_ / "bad.h5", std::string("\x89HDF\r\n\x1a\n", 8) + std::string(40, '\0'));
   expect_refused(dir_ / "bad.h5", "bad.h5");

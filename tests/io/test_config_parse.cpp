@@ -209,6 +209,41 @@ TEST(ConfigParse, LoadConfigFileReadsAFile) {
   std::remove(path.c_str());
 }
 
+// A run from system.initial may repeat the nu of the run that wrote the file: that run's box
+// was L = cbrt(N pi / (6 nu)), and nu recomputed from the stored L differs by a few ulp
+// (0.2 came back as 0.20000000000000018 and was refused). A nu 1e-12 away is another one.
+TEST(ConfigParse, TheVolumeFractionOfAnInitialFileMayBeRepeated) {
+  const std::string path =
+      ::testing::TempDir() + "grangas_initial_nu_" + std::to_string(::getpid()) + ".xyz";
+  constexpr int kSide = 4, kN = kSide * kSide * kSide;
+  int differs = 0;
+  for (const double nu : {0.2, 0.214, 0.1, 0.3, 0.05, 0.15, 0.25, 0.123}) {
+    const double l = std::cbrt(kN * kPi / (6.0 * nu));  // as resolve_system does
+    const double back = kN * kPi / (6.0 * l * l * l);
+    differs += back != nu;
+    std::string text = fmt::format(
+        "{}\nLattice=\"{:.17g} 0 0 0 {:.17g} 0 0 0 {:.17g}\" "
+        "Properties=species:S:1:pos:R:3:velo:R:3 pbc=\"T T T\"\n",
+        kN, l, l, l);
+    for (int i = 0; i < kN; ++i)
+      text += fmt::format("X {} {} {} 0.1 -0.1 {}\n", (i % kSide + 0.5) * l / kSide,
+                          (i / kSide % kSide + 0.5) * l / kSide,
+                          (i / kSide / kSide + 0.5) * l / kSide, 0.001 * i);
+    std::FILE* f = std::fopen(path.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    const std::string initial = "system.initial=\"" + path + "\"";
+    EXPECT_NO_THROW(parse_config("", {initial, fmt::format("system.volume_fraction={:.17g}", nu)}))
+        << nu << " came back as " << fmt::format("{:.17g}", back);
+    EXPECT_THROW(parse_config("", {initial, fmt::format("system.volume_fraction={:.17g}",
+                                                        nu * (1 + 1e-12))}),
+                 InputError);
+  }
+  EXPECT_GT(differs, 0) << "no nu differs after the round trip: the test checks nothing";
+  std::remove(path.c_str());
+}
+
 // Trips when someone adds a field to a config struct: declare its key in io/config_schema.hpp
 // (the reader, to_toml and config_json follow) and in docs/config.md, then update the sizes.
 TEST(ConfigSchema, EveryFieldIsKnownToTheParser) {

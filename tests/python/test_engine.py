@@ -76,3 +76,17 @@ def test_engine_replays_the_cli_trajectory(exe, tmp_path):
         assert np.array_equal(s.velocities, fr.velocities), f"velocities of data set {k}"
     with h5py.File(tmp_path / "r" / "trajectory.h5") as f:
         assert f["particles/all/position/value"].shape == (3, 256, 3)
+
+
+@pytest.mark.parametrize("t", [float("nan"), float("inf"), -1.0, 1e300])
+def test_advance_to_refuses_a_time_that_never_comes(t):
+    # NaN, inf and 1e300 hung for ever (ignoring Ctrl-C); a time in the past is refused too.
+    # 1e300 is beyond the 2^52 1e-4 / N mean collision times the clock resolves.
+    e = grangas.Engine.from_config(TINY)
+    with pytest.raises(grangas.InputError, match=r"advance_to\(t = .*allowed range \["):
+        e.advance_to(t)
+    assert e.time == 0.0
+    e.advance_to(1.0)
+    assert e.time == 1.0
+    with pytest.raises(grangas.InputError):
+        e._e.advance_to(float("nan"))  # the binding itself, without the plan's clock limit

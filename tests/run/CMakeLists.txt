@@ -1,4 +1,6 @@
 grangas_add_test(test_run SOURCES test_run.cpp LIBS grangas_run)
+# The one validation of a run: limits, contradictions, memory (run/plan_checks.hpp).
+grangas_add_test(test_plan_checks SOURCES test_plan_checks.cpp LIBS grangas_run)
 # Free cooling and starting from saved states (cheap: a few seconds).
 grangas_add_test(test_cooling SOURCES test_cooling.cpp LIBS grangas_run grangas_dsmc)
 grangas_add_test(test_cooling_analysis SOURCES test_cooling_analysis.cpp LIBS grangas_run)
