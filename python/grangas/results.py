@@ -76,6 +76,17 @@ def read_config_text(path):
         return _text(f["config_toml"][()])
 
 
+def numeric_datasets(path):
+    """Every numeric dataset of results.h5 as {"group/name": float64 array}."""
+    out = {}
+    with h5py.File(path, "r") as f:
+        def visit(name, obj):
+            if isinstance(obj, h5py.Dataset) and obj.dtype.kind in "fiu":
+                out[name] = np.asarray(obj[()], dtype=float)
+        f.visititems(visit)
+    return out
+
+
 def read_scalars(path):
     with h5py.File(path, "r") as f:
         return {n: f[n][()].item() for n in _walk(f)[1] if f[n].dtype.kind in "iufb"}

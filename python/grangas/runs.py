@@ -8,6 +8,7 @@ run from its trajectories with ``grangas analyze``'s code (run/analyze.hpp) and 
 of the analysis directory (results.h5 and summary.json, no config.toml of its own).
 """
 import json
+import math
 import signal
 import warnings
 from pathlib import Path
@@ -65,8 +66,77 @@ class Run:
 
     @property
     def summary(self):
-        """summary.json as a dict."""
-        return json.loads((self.path / "summary.json").read_text())
+        """summary.json as a dict (read again when the file changes)."""
+        return self._cached("summary.json", lambda f: json.loads(f.read_text()))
+
+    def _cached(self, name, read):
+        """read(path) of a file of the run, kept until the file's size or time changes."""
+        f = self.path / name
+        st = f.stat()
+        key = (name, st.st_mtime_ns, st.st_size)
+        cache = self.__dict__.setdefault("_cache", {})
+        if key not in cache:
+            for k in [k for k in cache if k[0] == name]:
+                del cache[k]
+            cache[key] = read(f)
+        return cache[key]
+
+    def value(self, dotted, default=None):
+        """A summary.json entry by its dotted key ("sonine.a2.mean"); `default` where it is
+        absent or null."""
+        node = self.summary
+        for key in dotted.split("."):
+            if not isinstance(node, dict) or key not in node:
+                return default
+            node = node[key]
+        return default if node is None else node
+
+    def number(self, dotted):
+        """A summary.json number by its dotted key, NaN where it is absent or not a number."""
+        try:
+            return float(self.value(dotted))
+        except (TypeError, ValueError):
+            return math.nan
+
+    @property
+    def method(self):
+        """What made the run: "md" (grangas run) or "dsmc" (grangas dsmc)."""
+        return str(self.summary.get("method", "md")).lower()
+
+    @property
+    def restitution(self):
+        return float(self.summary["restitution"])
+
+    @property
+    def volume_fraction(self):
+        return float(self.summary["volume_fraction"])
+
+    @property
+    def n_particles(self):
+        return int(self.summary["n_particles"])
+
+    @property
+    def box_length(self):
+        return self.number("box_length")
+
+    @property
+    def data_sets(self):
+        """Data sets measured (summary.json's samples)."""
+        return int(self.summary.get("data_sets", self.summary.get("samples", 0)))
+
+    def has(self, dataset):
+        """True if results.h5 holds the numeric dataset `dataset` ("distribution/c")."""
+        return dataset in self._numeric()
+
+    def array(self, dataset):
+        """A numeric dataset of results.h5 by its path ("correlation/parallel/mean"), float64."""
+        arrays = self._numeric()
+        if dataset not in arrays:
+            raise KeyError(f"{self.results_file} has no dataset '{dataset}'")
+        return arrays[dataset]
+
+    def _numeric(self):
+        return self._cached("results.h5", results.numeric_datasets)
 
     @property
     def results_file(self):

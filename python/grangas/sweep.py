@@ -1,4 +1,6 @@
-"""grangas.sweep_table: the table of a `grangas sweep` directory (docs/sweep.md) as a DataFrame."""
+"""grangas.sweep_table: the table of a `grangas sweep` directory (docs/sweep.md) as a DataFrame;
+summary_numbers: one summary.json flattened as the table flattens it."""
+import json
 from pathlib import Path
 
 
@@ -14,3 +16,12 @@ def sweep_table(path):
     # point, status and error stay text (an empty error is "", not NaN).
     text = {c: str for c in ("point", "status", "error")}
     return pd.read_csv(table, float_precision="round_trip", converters=text)
+
+
+def summary_numbers(summary):
+    """{dotted name: float} of a summary (a dict or summary.json's text), as sweep.csv has its
+    columns: every number and boolean (0/1) by its dotted name ("sonine.a2.mean"), wall-clock
+    fields left out (the sweep table's own code, src/sweep/sweep_table.cpp)."""
+    from ._core import core
+    text = summary if isinstance(summary, str) else json.dumps(summary)
+    return core.summary_numbers(text)

@@ -1,7 +1,8 @@
 """grangas_plots — figures and reports of grangas runs (Moon, Shattuck & Swift, PRE 64, 031303).
 
-Run with ``python3 -m grangas_plots figures DIR... --out FIGDIR`` (what ``grangas
-figures`` does) or ``... reproduce`` (what ``grangas reproduce`` does). Modules:
+Run with ``python3 -m grangas_plots figures DIR... --out FIGDIR`` (what ``grangas figures``
+does, and ``grangas reproduce`` after its sweep). The reproduction of the paper's statements is
+not here but in validation/ (not installed). Modules:
 
 * ``loader``        run directories -> ``Run`` objects (summary.json, config.toml, results.h5)
 * ``selection``     which runs feed which figure (e sweep at one density, density sweeps)
@@ -11,7 +12,6 @@ figures`` does) or ``... reproduce`` (what ``grangas reproduce`` does). Modules:
 * ``registry``      the list of the paper's figures and the functions that draw them
 * ``figures``       draws every figure the runs can feed, reports the others with the reason
 * ``report``        the one-page HTML report
-* ``reproduce``     runs the example configurations (resuming) and then draws everything
 """
 
 __version__ = "0.1.0"

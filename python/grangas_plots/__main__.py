@@ -1,4 +1,4 @@
-"""Entry point: ``python3 -m grangas_plots {figures,reproduce} ...`` (see cli.py)."""
+"""Entry point: ``python3 -m grangas_plots figures ...`` (see cli.py)."""
 import sys
 
 from grangas_plots.cli import main

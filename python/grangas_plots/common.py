@@ -2,6 +2,7 @@
 import numpy as np
 
 from grangas import theory
+from grangas_plots.loader import has_correlations
 from grangas_plots.recorder import CannotDraw
 
 
@@ -38,7 +39,7 @@ def require(runs, what, minimum=1):
 
 
 def require_correlations(runs):
-    usable = [r for r in runs if r.has_correlations()]
+    usable = [r for r in runs if has_correlations(r)]
     if not usable:
         raise CannotDraw("the runs have no velocity correlations "
                          "(measure.correlations = false, or a DSMC run)")

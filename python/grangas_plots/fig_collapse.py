@@ -8,6 +8,7 @@ what makes the total collision frequency ill-defined there (issue 12). The lowes
 import numpy as np
 
 from grangas_plots.common import density_note, e_label
+from grangas_plots.loader import ref
 from grangas_plots.recorder import COLORS, CannotDraw
 
 GROUP = "collapse/approach_speed"
@@ -24,8 +25,8 @@ def fig110_approach_speed(rec, sel):
         mean = r.array(f"{GROUP}/mean")
         n = len(lo)
         rec.data(ax, lo[1:], mean[1:], label=e_label(r), transform="positive",
-                 x_from=[r.ref("collapse/speed_lo", start=1, stop=n)],
-                 y_from=[r.ref(f"{GROUP}/mean", start=1, stop=n)],
+                 x_from=[ref(r, "collapse/speed_lo", start=1, stop=n)],
+                 y_from=[ref(r, f"{GROUP}/mean", start=1, stop=n)],
                  color=COLORS[k % len(COLORS)], marker="o", markersize=4,
                  linestyle="-", drawstyle="steps-post")
     ax.set_xscale("log")

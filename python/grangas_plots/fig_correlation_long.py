@@ -6,6 +6,7 @@ from matplotlib.ticker import NullFormatter, ScalarFormatter
 
 from grangas import theory
 from grangas_plots.common import density_note, e_label, nu_label, require, require_correlations, upto
+from grangas_plots.loader import ref
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick
 
@@ -32,8 +33,8 @@ def _draw(rec, runs, label_of):
         alpha = run.number("correlation.alpha")
         text = label_of(run)
         rec.data(ax, r[lo:hi], y[lo:hi], label=text, transform="positive",
-                 x_from=[run.ref("correlation/r", start=lo, stop=hi)],
-                 y_from=[run.ref("correlation/parallel/mean", start=lo, stop=hi)],
+                 x_from=[ref(run, "correlation/r", start=lo, stop=hi)],
+                 y_from=[ref(run, "correlation/parallel/mean", start=lo, stop=hi)],
                  color=color, marker=".", markersize=4, linestyle="-", linewidth=0.8)
         window = run.value("correlation.power_law_window", [2.0, 20.0])
         amp = _power_law_amplitude(r, y, alpha, window) if np.isfinite(alpha) else None

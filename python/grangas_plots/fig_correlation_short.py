@@ -7,6 +7,7 @@ import numpy as np
 from grangas import theory
 from grangas_plots.common import density_note, e_label, require, require_correlations, upto
 from grangas_plots.fig_correlation_long import Y_LABEL, choose_density_sweep
+from grangas_plots.loader import ref, summary_ref
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick
 
@@ -25,14 +26,14 @@ def _short_range(rec, sel, kind):
         lo, hi = upto(r, R_SHORT)
         c = run.curve(f"correlation/{kind}")
         rec.data(ax, r[lo:hi], c.mean[lo:hi], c.std[lo:hi], label=e_label(run),
-                 x_from=[run.ref("correlation/r_exact", start=lo, stop=hi)],
-                 y_from=[run.ref(f"correlation/{kind}/mean", start=lo, stop=hi)],
-                 yerr_from=[run.ref(f"correlation/{kind}/std", start=lo, stop=hi)],
+                 x_from=[ref(run, "correlation/r_exact", start=lo, stop=hi)],
+                 y_from=[ref(run, f"correlation/{kind}/mean", start=lo, stop=hi)],
+                 yerr_from=[ref(run, f"correlation/{kind}/std", start=lo, stop=hi)],
                  color=color, marker="o", markersize=3, linestyle="-", linewidth=0.8)
         contact = run.number(f"correlation.contact_{kind}")
         if np.isfinite(contact):
             rec.data(ax, [1.0], [contact], label=None,
-                     x_from=[{"value": 1.0}], y_from=[run.summary_ref(f"correlation.contact_{kind}")],
+                     x_from=[{"value": 1.0}], y_from=[summary_ref(run, f"correlation.contact_{kind}")],
                      color=color, marker="D", markersize=5, markerfacecolor=color)
     ax.axhline(0.0, color="0.8", linewidth=0.8)
     ax.set_xlim(0.95, R_SHORT)
@@ -61,15 +62,15 @@ def _contact_figure(rec, runs, x_of, x_from, x_scale, xlabel):
                  [r.array(f"correlation/{kind}/std")[0] for r in runs],
                  label=rf"{name}, $r/\sigma = {runs[0].array('correlation/r_exact')[0]:.3f}$",
                  x_scale=x_scale, x_from=[x_from(r) for r in runs],
-                 y_from=[r.ref(f"correlation/{kind}/mean", index=0) for r in runs],
-                 yerr_from=[r.ref(f"correlation/{kind}/std", index=0) for r in runs],
+                 y_from=[ref(r, f"correlation/{kind}/mean", index=0) for r in runs],
+                 yerr_from=[ref(r, f"correlation/{kind}/std", index=0) for r in runs],
                  color=color, marker="o", linestyle="-")
         rec.data(ax, xs, [r.number(f"correlation.contact_{kind}") for r in runs],
                  [r.array("correlation/contact_per_set/std")[index] for r in runs],
                  label=rf"{name}, contact $r = \sigma$ (extrapolated)",
                  x_scale=x_scale, x_from=[x_from(r) for r in runs],
-                 y_from=[r.summary_ref(f"correlation.contact_{kind}") for r in runs],
-                 yerr_from=[r.ref("correlation/contact_per_set/std", index=index) for r in runs],
+                 y_from=[summary_ref(r, f"correlation.contact_{kind}") for r in runs],
+                 yerr_from=[ref(r, "correlation/contact_per_set/std", index=index) for r in runs],
                  color=color, marker="s", linestyle="--")
     ax.axhline(0.0, color="0.8", linewidth=0.8)
     ax.set_xlabel(xlabel)
@@ -83,7 +84,7 @@ def fig14_contact_vs_e(rec, sel):
     runs = require_correlations(require(sel.e_sweep(), "no runs"))
     if len(runs) < 2:
         raise CannotDraw("needs correlations at two or more e at one density")
-    _contact_figure(rec, runs, lambda r: r.restitution, lambda r: r.summary_ref("restitution"),
+    _contact_figure(rec, runs, lambda r: r.restitution, lambda r: summary_ref(r, "restitution"),
                     1.0, r"coefficient of restitution $e$")
     rec.note(density_note(runs))
 
@@ -94,6 +95,6 @@ def fig15_contact_vs_density(rec, sel):
     if len(runs) < 2:
         raise CannotDraw("needs correlations at two or more volume fractions with the same e")
     _contact_figure(rec, runs, lambda r: r.volume_fraction,
-                    lambda r: r.summary_ref("volume_fraction"), 1.0 / theory.NU0,
+                    lambda r: summary_ref(r, "volume_fraction"), 1.0 / theory.NU0,
                     r"volume fraction $\nu/\nu_0$")
     rec.note(f"e = {e:g}")

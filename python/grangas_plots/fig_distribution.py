@@ -4,6 +4,7 @@ import numpy as np
 
 from grangas import theory
 from grangas_plots.common import density_note, e_label, require, sonine_values, upto
+from grangas_plots.loader import ref
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick, pick_pair
 
@@ -26,8 +27,8 @@ def fig02_distribution(rec, sel):
     for i, run in enumerate(runs):
         c = run.array("distribution/c")
         f = run.curve("distribution/f")
-        rec.data(ax, c, f.mean, f.std, label=e_label(run, True), x_from=[run.ref("distribution/c")],
-                 y_from=[run.ref("distribution/f/mean")], yerr_from=[run.ref("distribution/f/std")],
+        rec.data(ax, c, f.mean, f.std, label=e_label(run, True), x_from=[ref(run, "distribution/c")],
+                 y_from=[ref(run, "distribution/f/mean")], yerr_from=[ref(run, "distribution/f/std")],
                  color=COLORS[i], markersize=4)
         c_end = max(c_end, float(c[np.nonzero(f.mean > 0)[0][-1]]) if np.any(f.mean > 0) else 0)
     cc = np.linspace(0.0, max(c_end, 3.0), 400)
@@ -50,9 +51,9 @@ def fig03_deviation(rec, sel):
         lo, hi = upto(c, G_C_MAX)
         g = run.curve("distribution/g")
         rec.data(ax, c[lo:hi], g.mean[lo:hi], g.std[lo:hi], label=e_label(run, True),
-                 x_from=[run.ref("distribution/c", start=lo, stop=hi)],
-                 y_from=[run.ref("distribution/g/mean", start=lo, stop=hi)],
-                 yerr_from=[run.ref("distribution/g/std", start=lo, stop=hi)],
+                 x_from=[ref(run, "distribution/c", start=lo, stop=hi)],
+                 y_from=[ref(run, "distribution/g/mean", start=lo, stop=hi)],
+                 yerr_from=[ref(run, "distribution/g/std", start=lo, stop=hi)],
                  color=COLORS[i], markersize=4)
         inner = c[lo:hi] < 3.0
         top = max(top, float(np.nanmax((g.mean[lo:hi] + g.std[lo:hi])[inner])))
@@ -75,8 +76,8 @@ def fig06_sonine_series(rec, sel):
         lo, hi = upto(c, G_C_MAX)
         g = run.array("distribution/g/mean")
         rec.data(ax, c[lo:hi], g[lo:hi], label=r"$g(c)$, MD", panel=panel,
-                 x_from=[run.ref("distribution/c", start=lo, stop=hi)],
-                 y_from=[run.ref("distribution/g/mean", start=lo, stop=hi)],
+                 x_from=[ref(run, "distribution/c", start=lo, stop=hi)],
+                 y_from=[ref(run, "distribution/g/mean", start=lo, stop=hi)],
                  color="k", markersize=4)
         coeffs = {}
         for k, style in ((2, "-"), (3, "--"), (4, ":")):
@@ -132,9 +133,9 @@ def fig09_tails(rec, sel):
         stop = int(np.nonzero(pos)[0][-1]) + 1
         rec.data(ax, c[:stop], ft.mean[:stop], ft.std[:stop], transform="positive", panel=panel,
                  label=r"$\tilde f^s_{(MD)}(c)/\max$",
-                 x_from=[run.ref("distribution/c", stop=stop)],
-                 y_from=[run.ref("distribution/f_tilde/mean", stop=stop)],
-                 yerr_from=[run.ref("distribution/f_tilde/std", stop=stop)],
+                 x_from=[ref(run, "distribution/c", stop=stop)],
+                 y_from=[ref(run, "distribution/f_tilde/mean", stop=stop)],
+                 yerr_from=[ref(run, "distribution/f_tilde/std", stop=stop)],
                  color="k", markersize=4)
         c_end = float(c[stop - 1]) + 0.3
         sel_g = pos & (c >= GAUSS_WINDOW[0]) & (c <= GAUSS_WINDOW[1])

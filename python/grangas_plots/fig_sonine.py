@@ -7,6 +7,7 @@ import numpy as np
 
 from grangas import theory
 from grangas_plots.common import density_note, sonine_values
+from grangas_plots.loader import ref, summary_ref
 from grangas_plots.recorder import COLORS, CannotDraw
 from grangas_plots.selection import pick
 
@@ -35,8 +36,8 @@ def _coefficient_points(rec, ax, runs, k, x_of, x_from, x_scale=1.0, x_offset=0.
     rec.data(ax, [x_of(r) for r, _ in pts], [v[0] for _, v in pts], [v[1] for _, v in pts],
              label=label, x_scale=x_scale, x_offset=x_offset,
              x_from=[x_from(r) for r, _ in pts],
-             y_from=[r.ref(f"{group}/mean", index=v[2]) for r, v in pts],
-             yerr_from=[r.ref(f"{group}/std", index=v[2]) for r, v in pts],
+             y_from=[ref(r, f"{group}/mean", index=v[2]) for r, v in pts],
+             yerr_from=[ref(r, f"{group}/std", index=v[2]) for r, v in pts],
              color=color, markersize=6, **style)
     return True
 
@@ -46,7 +47,7 @@ def _e_of(run):
 
 
 def _e_ref(run):
-    return run.summary_ref("restitution")
+    return summary_ref(run, "restitution")
 
 
 def fig04_a2_vs_e(rec, sel):
@@ -112,7 +113,7 @@ def _density_figure(rec, sel, k, with_theory):
         runs = sweeps[first.restitution]
         color = COLORS[i]
         ok = _coefficient_points(rec, ax, runs, k, lambda r: r.volume_fraction,
-                                 lambda r: r.summary_ref("volume_fraction"),
+                                 lambda r: summary_ref(r, "volume_fraction"),
                                  x_scale=1.0 / theory.NU0, label=rf"$e = {first.restitution:g}$",
                                  color=color, linestyle="-", linewidth=0.8)
         if not ok:

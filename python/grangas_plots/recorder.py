@@ -3,7 +3,7 @@
 Every figure is saved as PNG and PDF together with a sidecar JSON (``figNN_slug.json``) that
 lists each series: its label, kind ("data", "theory" or "fit"), the plotted x / y / yerr arrays,
 and for data the references into the run directories the arrays were taken from (see
-``Run.ref``): a results.h5 dataset (optionally one element or a slice) or a summary.json key.
+``loader.ref``): a results.h5 dataset (optionally one element or a slice) or a summary.json key.
 tests/figures/test_figures.py re-reads those sources and compares them with the plotted arrays.
 """
 import json

@@ -71,7 +71,7 @@ def parameter_rows(runs, out_dir):
             r.method.upper(), str(r.n_particles), num(r.box_length, 5),
             num(r.volume_fraction, 4), num(r.volume_fraction / theory.NU0, 3),
             num(r.restitution, 3), str(r.data_sets),
-            num(r.config.get("run", {}).get("data_set_interval"), 3),
+            num(r.config["run.data_set_interval"], 3),
             num(r.number("noise_strength"), 4), str(r.value("seed", "")),
             num(_wall_seconds(r), 3)])
     return head, rows

@@ -3,7 +3,7 @@
 // heating (paper Eq. 5-7), same config keys and outputs as `grangas run` (docs/dsmc.md).
 //
 // As for `run`, the whole configuration is checked before anything is written, and a directory
-// that already holds a run is refused.
+// that already holds a run is refused (one holding only the config being run is accepted).
 #include <fmt/chrono.h>
 #include <fmt/format.h>
 
@@ -23,7 +23,6 @@ namespace grangas::cli {
 
 namespace {
 
-
 struct DsmcArgs {
   std::string config_path;
   std::string out_dir;
@@ -41,7 +40,8 @@ int dsmc_command(const DsmcArgs& args) {
   dsmc::DsmcRunOptions options;
   options.out_dir = args.out_dir.empty() ? default_out_dir("dsmc-") : args.out_dir;
   options.quiet = args.quiet;
-  check_out_dir(options.out_dir, false);
+  // A directory prepared for this config alone (a sweep's Slurm task) is a fresh run, as for run.
+  if (!is_prepared_dir(options.out_dir, args.config_path)) check_out_dir(options.out_dir, false);
   return dsmc::run_dsmc(config, options);
 }
 

@@ -74,7 +74,7 @@ inline std::filesystem::path package_root() {
 
 inline std::filesystem::path examples_root() {
   auto p =
-      locate("GRANGAS_EXAMPLES_PATH", "examples", GRANGAS_EXAMPLES_SOURCE_DIR, "paper/quick.json");
+      locate("GRANGAS_EXAMPLES_PATH", "examples", GRANGAS_EXAMPLES_SOURCE_DIR, "paper/quick.toml");
   if (!p) {
     throw InputError(std::string("cannot find the example configurations (looked in "
                                  "$GRANGAS_EXAMPLES_PATH, ../share/grangas/examples and ") +

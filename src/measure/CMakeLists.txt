@@ -17,6 +17,7 @@ add_library(grangas_measure
   sampler_results.cpp
   sampler_state.cpp
   cooling_observables.cpp
+  fourier_modes.cpp
   blocking.cpp
 )
 target_link_libraries(grangas_measure

@@ -2,10 +2,12 @@
 #include "measure/cooling_observables.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
-#include <numbers>
 #include <vector>
+
+#include "measure/fourier_modes.hpp"
 
 namespace grangas::measure {
 
@@ -31,18 +33,13 @@ CoolingObservables cooling_observables(const Snapshot& snap) {
   o.a3 = 1.0 + 3.0 * o.a2 - c6 / 13.125;
 
   // Fourier modes at k = 2 pi / L along each axis a: momentum j_b(k_a) and density rho(k_a).
-  const double k = 2.0 * std::numbers::pi / snap.box_length;
   double shear = 0, longitudinal = 0, density = 0;
   for (int a = 0; a < 3; ++a) {
-    std::complex<double> j[3] = {}, rho = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const std::complex<double> ph = std::polar(1.0, -k * snap.pos[i][a]);
-      rho += ph;
-      const Vec3 v = snap.vel[i] - mean;
-      for (int b = 0; b < 3; ++b) j[b] += v[b] * ph;
-    }
-    for (int b = 0; b < 3; ++b) (b == a ? longitudinal : shear) += std::norm(j[b]);
-    density += std::norm(rho);
+    std::array<int, 3> axis{0, 0, 0};
+    axis[a] = 1;
+    const FourierMode m = fourier_mode(snap.pos, snap.vel, mean, snap.box_length, axis);
+    for (int b = 0; b < 3; ++b) (b == a ? longitudinal : shear) += std::norm(m.momentum[b]);
+    density += std::norm(m.density);
   }
   o.shear_temperature = shear * inv_n / 6.0;
   o.longitudinal_temperature = longitudinal * inv_n / 3.0;

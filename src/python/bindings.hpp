@@ -21,6 +21,7 @@ void bind_run(py::module_& m);      // run.cpp: the run driver of `grangas run`,
 void bind_engine(py::module_& m);   // engine.cpp: Engine from numpy arrays
 void bind_theory(py::module_& m);   // theory.cpp: src/theory, as `grangas theory`
 void bind_measure(py::module_& m);  // measure.cpp: the samplers of src/measure on numpy arrays
+void bind_sweep(py::module_& m);    // sweep.cpp: the sweep table's flattening of summaries
 
 // An (N, 3) float64 array as Vec3s (copied); ValueError naming `what` for any other shape.
 std::vector<Vec3> to_vec3(const py::array_t<double, py::array::c_style | py::array::forcecast>& a,

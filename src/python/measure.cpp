@@ -6,6 +6,7 @@
 #include "io/config.hpp"
 #include "measure/blocking.hpp"
 #include "measure/fits.hpp"
+#include "measure/fourier_modes.hpp"
 #include "measure/sonine.hpp"
 #include "measure/speed_distribution.hpp"
 #include "measure/thermal.hpp"
@@ -129,6 +130,21 @@ void bind_measure(py::module_& m) {
         py::arg("r_lo") = 2.0, py::arg("r_hi") = 20.0,
         "y = B r^-(1+alpha) on [r_lo, r_hi] weighted by 1/sigma^2: the fit behind summary.json's "
         "correlation.alpha (Fig. 10)");
+  s.def(
+      "mode_energies",
+      [](const Array& positions, const Array& velocities, double box_length,
+         const std::array<int, 3>& n) {
+        const std::vector<Vec3> pos = to_vec3(positions, "positions");
+        const std::vector<Vec3> vel = to_vec3(velocities, "velocities");
+        if (pos.size() != vel.size() || pos.empty())
+          throw py::value_error("positions and velocities must be non-empty and of one length");
+        if (n[0] == 0 && n[1] == 0 && n[2] == 0) throw py::value_error("n must not be (0, 0, 0)");
+        const ms::ModeEnergy e = ms::mode_energy(pos, vel, box_length, n);
+        return py::make_tuple(e.longitudinal, e.transverse);
+      },
+      py::arg("positions"), py::arg("velocities"), py::arg("box_length"), py::arg("n"),
+      "(longitudinal, transverse per component) |j_k|^2 / (N T) of the momentum mode "
+      "k = 2 pi n / L, velocities relative to their mean (measure/fourier_modes.hpp)");
   s.def("blocking", &blocking, py::arg("x"),
         "mean, std and the Flyvbjerg-Petersen standard error of a mean over correlated data sets, "
         "as summary.json reports it");

@@ -12,7 +12,7 @@ add_library(grangas_sweep
   mpi_run.cpp
 )
 target_link_libraries(grangas_sweep
-  PUBLIC grangas_run grangas_io fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC grangas_run grangas_dsmc grangas_io fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS} Threads::Threads)
 target_include_directories(grangas_sweep PUBLIC ${PROJECT_SOURCE_DIR}/src
                                          PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})

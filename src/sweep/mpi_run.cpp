@@ -63,19 +63,29 @@ int run_sweep_mpi(const SweepSpec& spec, const SweepOptions& options) {
   return guarded(t, [&] {
     std::vector<PointOutcome> rows;
     if (t.rank() == 0) rows = open_sweep_dir(spec, options.out_dir);
+    // The MD points' replicas are shared out; DSMC points (one short solver run each, no
+    // replicas) are left out of the schedule and run by rank 0 once it is done.
     std::vector<ScheduledRun> runs;
     for (size_t p = 0; p < spec.points.size(); ++p)
       runs.push_back({fs::path(options.out_dir) / spec.points[p].name, spec.points[p].config,
-                      t.rank() == 0 && rows[p].status != "pending"});
+                      spec.points[p].method == Method::dsmc ||
+                          (t.rank() == 0 && rows[p].status != "pending")});
     size_t done = 0;
     for (const PointOutcome& r : rows) done += r.status != "pending";
-    const int sig = schedule_runs(t, runs, [&](size_t i, const PointOutcome& o) {
+    auto finished = [&](size_t i, const PointOutcome& o) {
       rows[i] = o;
       write_sweep_table(options.out_dir, spec, rows);
       if (!options.quiet)
         std::cerr << point_line(spec.points[i].name, o, ++done, rows.size()) << '\n';
-    });
+    };
+    int sig = schedule_runs(t, runs, finished);
     if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : kExitOk;
+    for (size_t p = 0; p < spec.points.size() && sig == 0; ++p)
+      if (spec.points[p].method == Method::dsmc && rows[p].status == "pending") {
+        finished(p, run_dsmc_point(spec.points[p].config,
+                                   fs::path(options.out_dir) / spec.points[p].name));
+        sig = stop_signal();
+      }
     write_sweep_table(options.out_dir, spec, rows);
     const int code = sweep_exit_code(rows);
     if (code >= 128)

@@ -7,6 +7,7 @@
 
 #include "core/errors.hpp"
 #include "core/exit_codes.hpp"
+#include "dsmc/run_dsmc.hpp"
 #include "io/atomic_file.hpp"
 #include "run/run.hpp"
 #include "run/stop.hpp"
@@ -83,6 +84,21 @@ PointOutcome run_point(const Config& config, const fs::path& dir, int engine_thr
     }
     if (auto o = finished_outcome(dir)) return *o;
     return record_failure(dir, 1, "the run wrote no summary.json");
+  } catch (const std::exception& e) {
+    return record_failure(dir, exit_code_of(e), e.what());
+  }
+}
+
+PointOutcome run_dsmc_point(const Config& config, const fs::path& dir) {
+  try {
+    dsmc::DsmcRunOptions options;
+    options.out_dir = dir.string();
+    options.quiet = true;
+    options.print_summary = false;
+    const int code = dsmc::run_dsmc(config, options);
+    if (auto o = finished_outcome(dir)) return *o;
+    return record_failure(dir, code != kExitOk ? code : kExitFailure,
+                          "the DSMC run wrote no summary.json");
   } catch (const std::exception& e) {
     return record_failure(dir, exit_code_of(e), e.what());
   }

@@ -28,8 +28,12 @@ std::optional<PointOutcome> finished_outcome(const std::filesystem::path& dir);
 // engine_threads: threads of each engine's batch work (0 = as the config says); progress:
 // the fraction of the point done, from time to time (may be empty).
 PointOutcome run_point(const Config& config, const std::filesystem::path& dir,
-                       int engine_threads = 0,
-                       std::function<void(double)> progress = {});
+                       int engine_threads = 0, std::function<void(double)> progress = {});
+
+// Runs a point of method dsmc in `dir` with the DSMC solver (src/dsmc/run_dsmc, the files of
+// `grangas dsmc`). It has no checkpoints: an unfinished one starts again. Errors become a
+// failed outcome, as for run_point.
+PointOutcome run_dsmc_point(const Config& config, const std::filesystem::path& dir);
 
 // The outcome after the point's summary.json was written with this exit code.
 PointOutcome outcome_of_summary(const nlohmann::json& summary, int exit_code);

@@ -17,11 +17,18 @@ std::string write_slurm_sweep(const SweepSpec& spec, const std::string& out_dir,
                               const std::string& exe) {
   open_sweep_dir(spec, out_dir);
   const fs::path dir = fs::absolute(out_dir);
-  std::string list;
+  std::string list, dsmc;
   for (const SweepPoint& pt : spec.points) {
     prepare_run_dir(pt.config, dir / pt.name);
     list += pt.name + "\n";
+    if (pt.method == Method::dsmc) dsmc += (dsmc.empty() ? "" : "|") + pt.name;
   }
+  // Names hold only letters, digits and ._+-,= (sweep_spec.cpp), so they are literal patterns.
+  const std::string method = dsmc.empty() ? "METHOD=run\n"
+                                          : fmt::format(
+                                                "case \"$POINT\" in\n  {}) METHOD=dsmc ;;\n"
+                                                "  *) METHOD=run ;;\nesac\n",
+                                                dsmc);
   write_file_atomic(dir / "points.txt", list);
   const std::string script = fmt::format(
       R"(#!/bin/bash
@@ -43,7 +50,11 @@ GRANGAS='{exe}'
 POINT=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$DIR/points.txt")
 P="$DIR/$POINT"
 if [ -e "$P/summary.json" ]; then echo "$POINT: already finished"; exit 0; fi
-if [ -e "$P/run.log" ] || [ -e "$P/checkpoint.bin" ] || [ -e "$P/checkpoint.prev.bin" ]; then
+{method}if [ $METHOD = dsmc ]; then
+  # The DSMC has no checkpoints: a task stopped before its end starts again.
+  rm -f "$P/run.log" "$P/results.h5"
+  "$GRANGAS" dsmc "$P/config.toml" --out "$P" --quiet &
+elif [ -e "$P/run.log" ] || [ -e "$P/checkpoint.bin" ] || [ -e "$P/checkpoint.prev.bin" ]; then
   "$GRANGAS" run --resume "$P" --quiet &
 else
   "$GRANGAS" run "$P/config.toml" --out "$P" --quiet &
@@ -56,7 +67,7 @@ if [ $CODE -ge 128 ]; then wait $PID; CODE=$?; fi
 exit $CODE
 )",
       fmt::arg("dir", dir.string()), fmt::arg("n", spec.points.size()),
-      fmt::arg("last", spec.points.size() - 1), fmt::arg("exe", exe));
+      fmt::arg("last", spec.points.size() - 1), fmt::arg("exe", exe), fmt::arg("method", method));
   write_file_atomic(dir / "sweep.slurm", script);
   return (dir / "sweep.slurm").string();
 }

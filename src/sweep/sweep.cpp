@@ -139,12 +139,14 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       const SweepPoint& pt = spec.points[p];
       const int engine_threads =
           jobs > 1 && pt.config.engine.threads == 0 ? int(std::max(1u, hw / jobs)) : 0;
-      PointOutcome o = run_point(pt.config, fs::path(options.out_dir) / pt.name, engine_threads,
-                                 [&, p](double f) {
-                                   std::lock_guard<std::mutex> lock(mu);
-                                   running[p] = f;
-                                   report();
-                                 });
+      const fs::path dir = fs::path(options.out_dir) / pt.name;
+      PointOutcome o = pt.method == Method::dsmc
+                           ? run_dsmc_point(pt.config, dir)
+                           : run_point(pt.config, dir, engine_threads, [&, p](double f) {
+                               std::lock_guard<std::mutex> lock(mu);
+                               running[p] = f;
+                               report();
+                             });
       std::lock_guard<std::mutex> lock(mu);
       running[p] = 0;
       if (o.status == "interrupted") {

@@ -5,9 +5,11 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
@@ -90,10 +92,24 @@ std::string base_text(const toml::table& base) {
 }
 
 struct GridKey {
-  std::string key;  // "table.key"
+  std::string key;  // "table.key", or "method"
   const toml::array* values;
   toml::source_position at;
 };
+
+bool before(const toml::source_position& a, const toml::source_position& b) {
+  return a.line != b.line ? a.line < b.line : a.column < b.column;
+}
+
+// "table.key", or the one bare key "method".
+void check_key_form(const std::string& key, const std::string& where) {
+  if (key == "method") return;
+  const size_t dot = key.find('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
+      key.find('.', dot + 1) != std::string::npos)
+    throw InputError(fmt::format("{} key \"{}\" must have the form \"table.key\" (or be method)",
+                                 where, quote_value(key)));
+}
 
 std::vector<GridKey> grid_keys(const toml::table& grid) {
   std::vector<GridKey> keys;
@@ -102,11 +118,7 @@ std::vector<GridKey> grid_keys(const toml::table& grid) {
     if (a == nullptr || a->empty() || a->size() > kMaxSweepPoints)
       throw InputError(fmt::format("grid.\"{}\" must be a non-empty list of values (at most {})",
                                    quote_value(key), kMaxSweepPoints));
-    const size_t dot = key.find('.');
-    if (dot == std::string::npos || dot == 0 || dot + 1 == key.size() ||
-        key.find('.', dot + 1) != std::string::npos)
-      throw InputError(
-          fmt::format("grid key \"{}\" must have the form \"table.key\"", quote_value(key)));
+    check_key_form(key, "grid");
     keys.push_back({key, a, node.source().begin});
   };
   for (const auto& [k, node] : grid) {
@@ -116,10 +128,111 @@ std::vector<GridKey> grid_keys(const toml::table& grid) {
       add(std::string(k.str()), node);
     }
   }
-  std::stable_sort(keys.begin(), keys.end(), [](const GridKey& a, const GridKey& b) {
-    return a.at.line != b.at.line ? a.at.line < b.at.line : a.at.column < b.at.column;
-  });
+  std::stable_sort(keys.begin(), keys.end(),
+                   [](const GridKey& a, const GridKey& b) { return before(a.at, b.at); });
   return keys;
+}
+
+Method method_of(const toml::node& v, const std::string& where) {
+  const auto* s = v.as_string();
+  if (s != nullptr && s->get() == "md") return Method::md;
+  if (s != nullptr && s->get() == "dsmc") return Method::dsmc;
+  throw InputError(
+      fmt::format("{} = {} must be \"md\" or \"dsmc\"", where, quote_value(value_text(v, where))));
+}
+
+// One point before it is checked: its name and its (key, value) pairs in file order.
+struct RawPoint {
+  std::string name;
+  std::vector<std::pair<std::string, const toml::node*>> values;
+};
+
+// The grid's product, the last key varying fastest.
+std::vector<RawPoint> grid_points(const std::vector<GridKey>& keys) {
+  size_t total = 1;
+  std::set<std::string> last_names, clashes;
+  for (const GridKey& g : keys) {
+    total *= g.values->size();
+    if (total > kMaxSweepPoints)
+      throw InputError(fmt::format("the grid has more than {} points", kMaxSweepPoints));
+    const std::string last = g.key.substr(g.key.find('.') + 1);
+    if (!last_names.insert(last).second) clashes.insert(last);
+  }
+  std::vector<RawPoint> out;
+  for (size_t p = 0; p < total; ++p) {
+    RawPoint pt;
+    size_t rest = p;
+    std::vector<size_t> index(keys.size());
+    for (size_t k = keys.size(); k-- > 0;) {
+      index[k] = rest % keys[k].values->size();
+      rest /= keys[k].values->size();
+    }
+    for (size_t k = 0; k < keys.size(); ++k) {
+      const toml::node& v = *keys[k].values->get(index[k]);
+      const std::string where = fmt::format("grid.\"{}\"", quote_value(keys[k].key));
+      pt.values.emplace_back(keys[k].key, &v);
+      const std::string last = keys[k].key.substr(keys[k].key.find('.') + 1);
+      pt.name += fmt::format("{}{}={}", k ? "_" : "", clashes.count(last) ? keys[k].key : last,
+                             name_text(v, where));
+    }
+    if (pt.name.empty()) pt.name = "base";
+    out.push_back(std::move(pt));
+  }
+  return out;
+}
+
+// [points."name"]: "table.key" = value, [points."name".table] key = value, method = "...".
+std::vector<RawPoint> listed_points(const toml::table& points, std::vector<std::string>& keys) {
+  struct Entry {
+    RawPoint pt;
+    toml::source_position at;
+  };
+  std::vector<Entry> entries;
+  for (const auto& [name_key, node] : points) {
+    const std::string name(name_key.str());
+    const std::string where = fmt::format("points.\"{}\"", quote_value(name));
+    const toml::table* t = node.as_table();
+    if (t == nullptr) throw InputError(fmt::format("{} must be a table of values", where));
+    const bool ok_name = !name.empty() && name != "." && name != ".." &&
+                         std::all_of(name.begin(), name.end(), [](char c) {
+                           return std::isalnum(static_cast<unsigned char>(c)) || c == '.' ||
+                                  c == '_' || c == '+' || c == '-' || c == ',' || c == '=';
+                         });
+    if (!ok_name)
+      throw InputError(
+          fmt::format("point name '{}' must be a directory name of letters, digits and ._+-,=",
+                      quote_value(name)));
+    std::vector<std::tuple<toml::source_position, std::string, const toml::node*>> values;
+    for (const auto& [k, v] : *t) {
+      if (const toml::table* sub = v.as_table()) {
+        for (const auto& [k2, v2] : *sub)
+          values.emplace_back(v2.source().begin, std::string(k.str()) + "." + std::string(k2.str()),
+                              &v2);
+      } else {
+        values.emplace_back(v.source().begin, std::string(k.str()), &v);
+      }
+    }
+    std::stable_sort(values.begin(), values.end(), [](const auto& a, const auto& b) {
+      return before(std::get<0>(a), std::get<0>(b));
+    });
+    Entry e{{name, {}}, node.source().begin};
+    for (const auto& [at, key, v] : values) {
+      check_key_form(key, where);
+      e.pt.values.emplace_back(key, v);
+    }
+    if (entries.size() >= kMaxSweepPoints)
+      throw InputError(fmt::format("the sweep has more than {} points", kMaxSweepPoints));
+    entries.push_back(std::move(e));
+  }
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return before(a.at, b.at); });
+  std::vector<RawPoint> out;
+  for (Entry& e : entries) {
+    for (const auto& [key, v] : e.pt.values)
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+    out.push_back(std::move(e.pt));
+  }
+  return out;
 }
 
 }  // namespace
@@ -134,52 +247,55 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
                                  e.source().begin.column, quote_value(e.description())));
   }
   for (const auto& [k, node] : root)
-    if (k != "base" && k != "grid")
-      throw InputError(fmt::format("unknown table '{}' in {} (allowed: base, grid)",
+    if (k != "base" && k != "grid" && k != "points")
+      throw InputError(fmt::format("unknown table '{}' in {} (allowed: base, grid, points)",
                                    quote_value(k.str()), quote_value(source)));
   const toml::table empty;
   const toml::table* base = root.contains("base") ? root["base"].as_table() : &empty;
   const toml::table* grid = root.contains("grid") ? root["grid"].as_table() : &empty;
-  if (base == nullptr || grid == nullptr)
-    throw InputError(fmt::format("base and grid in {} must be tables", quote_value(source)));
+  const toml::table* listed = root.contains("points") ? root["points"].as_table() : &empty;
+  if (base == nullptr || grid == nullptr || listed == nullptr)
+    throw InputError(
+        fmt::format("base, grid and points in {} must be tables", quote_value(source)));
+  if (!grid->empty() && !listed->empty())
+    throw InputError(fmt::format("{} has both a [grid] and [points]; a sweep is one or the other",
+                                 quote_value(source)));
 
   SweepSpec spec;
   spec.text = text;
   const std::string config_text = base_text(*base);
-  const std::vector<GridKey> keys = grid_keys(*grid);
-  size_t total = 1;
-  std::set<std::string> last_names, clashes;
-  for (const GridKey& g : keys) {
-    spec.keys.push_back(g.key);
-    total *= g.values->size();
-    if (total > kMaxSweepPoints)
-      throw InputError(fmt::format("the grid has more than {} points", kMaxSweepPoints));
-    const std::string last = g.key.substr(g.key.find('.') + 1);
-    if (!last_names.insert(last).second) clashes.insert(last);
+  std::vector<RawPoint> raw;
+  if (listed->empty()) {
+    const std::vector<GridKey> keys = grid_keys(*grid);
+    for (const GridKey& g : keys) spec.keys.push_back(g.key);
+    if (std::set<std::string>(spec.keys.begin(), spec.keys.end()).size() != spec.keys.size())
+      throw InputError(fmt::format("a grid key appears twice in {}", quote_value(source)));
+    raw = grid_points(keys);
+  } else {
+    raw = listed_points(*listed, spec.keys);
   }
-  if (std::set<std::string>(spec.keys.begin(), spec.keys.end()).size() != spec.keys.size())
-    throw InputError(fmt::format("a grid key appears twice in {}", quote_value(source)));
 
   std::set<std::string> names;
-  for (size_t p = 0; p < total; ++p) {
+  for (RawPoint& r : raw) {
     SweepPoint pt;
+    pt.name = std::move(r.name);
     std::vector<std::string> overrides;
-    size_t rest = p;
-    std::vector<size_t> index(keys.size());
-    for (size_t k = keys.size(); k-- > 0;) {  // the last key varies fastest
-      index[k] = rest % keys[k].values->size();
-      rest /= keys[k].values->size();
+    pt.values.assign(spec.keys.size(), "");
+    for (const auto& [key, v] : r.values) {
+      const std::string where =
+          listed->empty()
+              ? fmt::format("grid.\"{}\"", quote_value(key))
+              : fmt::format("points.\"{}\".\"{}\"", quote_value(pt.name), quote_value(key));
+      const std::string text_value = value_text(*v, where);
+      pt.values[size_t(std::find(spec.keys.begin(), spec.keys.end(), key) - spec.keys.begin())] =
+          text_value;
+      if (key == "method")
+        pt.method = method_of(*v, where);
+      else
+        overrides.push_back(key + "=" + text_value);
     }
-    for (size_t k = 0; k < keys.size(); ++k) {
-      const toml::node& v = *keys[k].values->get(index[k]);
-      const std::string where = fmt::format("grid.\"{}\"", quote_value(keys[k].key));
-      pt.values.push_back(value_text(v, where));
-      overrides.push_back(keys[k].key + "=" + pt.values.back());
-      const std::string last = keys[k].key.substr(keys[k].key.find('.') + 1);
-      pt.name += fmt::format("{}{}={}", k ? "_" : "", clashes.count(last) ? keys[k].key : last,
-                             name_text(v, where));
-    }
-    if (pt.name.empty()) pt.name = "base";
+    for (size_t k = 0; k < spec.keys.size(); ++k)  // the default method, spelled out
+      if (spec.keys[k] == "method" && pt.values[k].empty()) pt.values[k] = "\"md\"";
     try {
       pt.config = parse_config(config_text, overrides);
       // The run's own plan checks (run/plan_checks.hpp); memory is the sweep's (sweep.cpp).

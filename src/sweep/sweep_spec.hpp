@@ -8,8 +8,17 @@
 //
 // Grid keys keep their order in the file; the first varies slowest. Each point is named by
 // its values, "restitution=0.3_seed=1" (the full dotted key where two keys share a name),
-// with characters other than letters, digits and ._+- replaced by '_'. Every point's
-// configuration is parsed and checked here, so a bad sweep fails before anything runs.
+// with characters other than letters, digits and ._+- replaced by '_'. Instead of a grid, a
+// sweep may list its points by name, each with its own values (a set that is no product):
+//
+//   [points."e0.1_5nu0"]
+//   "system.restitution" = 0.1
+//   "run.seed" = 1
+//
+// The key `method` (a grid axis, method = ["md", "dsmc"], or a point's method = "dsmc")
+// says what runs a point: the MD of `grangas run` (default) or the DSMC solver of
+// `grangas dsmc`. Every point's configuration is parsed and checked here, so a bad sweep fails
+// before anything runs.
 #pragma once
 #include <cstddef>
 #include <string>
@@ -19,17 +28,22 @@
 
 namespace grangas {
 
+// What runs a sweep point: the event-driven MD (`grangas run`) or the DSMC (`grangas dsmc`).
+enum class Method { md, dsmc };
+
 struct SweepPoint {
   std::string name;                 // directory name
-  std::vector<std::string> values;  // one TOML value text per grid key
-  Config config;                    // resolved
-  double cost = 0;                  // N x (equilibration + data sets x interval), per replica
+  std::vector<std::string> values;  // one TOML value text per key ("" where a point sets none)
+  Method method = Method::md;
+  Config config;    // resolved
+  double cost = 0;  // N x (equilibration + data sets x interval), per replica
 };
 
 struct SweepSpec {
   std::string text;                // the sweep file as given
-  std::vector<std::string> keys;   // grid keys "table.key", in file order
-  std::vector<SweepPoint> points;  // the grid's product, first key slowest
+  std::vector<std::string> keys;   // grid keys "table.key" (and "method"), in file order; for
+                                   // listed points every key any point sets, in file order
+  std::vector<SweepPoint> points;  // the grid's product, first key slowest, or the listed points
 };
 
 // Most points a sweep may have (a guard against typos that multiply out).

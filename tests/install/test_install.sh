@@ -20,7 +20,11 @@ PREFIX=$WORK/prefix
 cmake --install "$BUILD" --prefix "$PREFIX" > "$WORK/install.log"
 test -x "$PREFIX/bin/grangas"
 test -f "$PREFIX/share/grangas/python/grangas_plots/__main__.py"
-test -f "$PREFIX/share/grangas/examples/paper/quick.json"
+test -f "$PREFIX/share/grangas/examples/paper/quick.toml"
+# The reproduction of the paper (validation/) is research code, not part of the product.
+if find "$PREFIX" -name 'grangas_validation' -o -name 'reproduction*.py' | grep -q .; then
+  echo "install: validation code was installed" >&2; exit 1
+fi
 cd "$WORK"   # outside the source and build trees
 unset GRANGAS_PLOTS_PATH GRANGAS_EXAMPLES_PATH
 "$PREFIX/bin/grangas" run --set system.n_particles=500 --set run.data_sets=4 --quiet --out run

@@ -5,6 +5,7 @@ results.h5 numbers from grangas.run as from `grangas run`; Ctrl-C (SIGINT from o
 checkpoint and raises KeyboardInterrupt, and grangas.resume finishes the run bit for bit.
 """
 import json
+import math
 import os
 import pathlib
 import signal
@@ -105,6 +106,29 @@ def test_ctrl_c_checkpoints_and_resume_finishes_bit_for_bit(exe, tmp_path):
     cli(exe, "run", out / "config.toml", "--out", tmp_path / "whole", "-q")
     assert summary(out) == summary(tmp_path / "whole")
     assert r.summary["data_sets"] == 40
+
+
+def test_run_reads_summary_entries_and_datasets(exe, tiny, tmp_path):
+    # The accessors the figures read a run with (one reader, grangas_plots.loader builds on it).
+    r = grangas.run(tiny, out=tmp_path / "a", progress=False)
+    s = r.summary
+    assert r.value("sonine.a2.mean") == s["sonine"]["a2"]["mean"]
+    assert r.value("no.such.key", 7) == 7 and math.isnan(r.number("no.such.key"))
+    assert (r.method, r.restitution, r.n_particles, r.data_sets) == ("md", 0.6, 256, 3)
+    assert r.volume_fraction == s["volume_fraction"] and r.box_length == s["box_length"]
+    f = r.curve("distribution/f")
+    assert np.array_equal(r.array("distribution/f/mean"), f.mean)
+    assert r.array("distribution/f/per_set").dtype == np.float64
+    assert r.has("distribution/c") and not r.has("no/such")
+    with pytest.raises(KeyError):
+        r.array("no/such")
+    # A DSMC run of the same config reads the same way, as method "dsmc".
+    cli(exe, "dsmc", tmp_path / "a" / "config.toml", "--out", tmp_path / "d", "-q")
+    d = grangas.load(tmp_path / "d")
+    assert d.method == "dsmc" and d.restitution == 0.6 and d.has("sonine/orthogonality/mean")
+    # summary.json rewritten: the Run reads the new one.
+    (tmp_path / "a" / "summary.json").write_text('{"status": "ok", "restitution": 0.25}')
+    assert r.restitution == 0.25 and r.method == "md"
 
 
 def test_load_curves_xarray_dataframe(tiny, tmp_path):

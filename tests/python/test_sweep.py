@@ -74,3 +74,19 @@ def test_numbers_equal_summaries_and_sweep_h5(sweep_dir):
 def test_not_a_sweep(tmp_path):
     with pytest.raises(grangas.InputError, match="no sweep table"):
         grangas.sweep_table(tmp_path)
+
+
+def test_summary_numbers_are_the_table_columns(sweep_dir):
+    # grangas.sweep.summary_numbers is the table's own flattening: a point's row holds exactly
+    # its numbers (the grid value aside), and the wall-clock fields are left out of both.
+    from grangas.sweep import summary_numbers
+    df = grangas.sweep_table(sweep_dir)
+    for i, point in enumerate(df["point"]):
+        summary = grangas.load(sweep_dir / point).summary
+        nums = summary_numbers(summary)
+        assert nums == summary_numbers((sweep_dir / point / "summary.json").read_text())
+        assert not any("wall_seconds" in k or "per_second" in k for k in nums)
+        assert nums["temperature.mean"] == summary["temperature"]["mean"]
+        row = {c: df[c][i] for c in df.columns if c in nums}
+        assert set(row) == set(nums) - {"exit_code"}
+        assert all(row[c] == nums[c] for c in row if math.isfinite(nums[c])), point

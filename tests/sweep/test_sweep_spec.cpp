@@ -91,6 +91,67 @@ TEST(SweepSpec, BadInputNamesTheKeyOrThePoint) {
   expect_error(big, "more than 10000 points");  // 6^6 points, refused before any is parsed
 }
 
+TEST(SweepSpec, BadMethodsAndPoints) {
+  expect_error("[grid]\nmethod = [\"md\", \"mc\"]\n",
+               "grid.\"method\" = \"mc\" must be \"md\" or \"dsmc\"");
+  expect_error("[points.a]\nmethod = 1\n",
+               "points.\"a\".\"method\" = 1 must be \"md\" or \"dsmc\"");
+  expect_error("[grid]\n\"run.seed\" = [1]\n[points.a]\n\"run.seed\" = 1\n",
+               "both a [grid] and [points]");
+  expect_error("[points]\na = 1\n", "points.\"a\" must be a table");
+  expect_error("[points.\"a/b\"]\n", "point name 'a/b' must be a directory name");
+  expect_error("[points.\"..\"]\n", "point name '..'");
+  expect_error("[points.a]\nrestitution = 0.5\n",
+               "points.\"a\" key \"restitution\" must have the form");
+  expect_error("[points.a]\n\"system.restitution\" = 1.5\n",
+               "sweep point 'a': system.restitution = 1.5");
+}
+
+TEST(SweepSpec, MethodAxis) {
+  const SweepSpec s =
+      parse_sweep("[grid]\n\"system.restitution\" = [0.3, 0.8]\nmethod = [\"md\", \"dsmc\"]\n");
+  ASSERT_EQ(s.points.size(), 4u);
+  EXPECT_EQ(s.keys, (std::vector<std::string>{"system.restitution", "method"}));
+  EXPECT_EQ(s.points[1].name, "restitution=0.3_method=dsmc");
+  EXPECT_EQ(s.points[0].method, Method::md);
+  EXPECT_EQ(s.points[1].method, Method::dsmc);
+  EXPECT_EQ(s.points[3].method, Method::dsmc);
+  EXPECT_EQ(s.points[3].config.system.restitution, 0.8);
+  EXPECT_EQ(s.points[1].values, (std::vector<std::string>{"0.3", "\"dsmc\""}));
+  EXPECT_EQ(parse_sweep("[grid]\n\"run.seed\" = [1]\n").points[0].method, Method::md);
+}
+
+// Listed points: a set that is no product, in file order, each with its own values.
+TEST(SweepSpec, ListedPointsInFileOrder) {
+  const SweepSpec s = parse_sweep(R"(
+[base.run]
+data_sets = 7
+[points."e0.1_5nu0"]
+"system.restitution" = 0.1
+"run.seed" = 1
+[points."e0.1_1nu0".system]
+restitution = 0.1
+volume_fraction = 0.0428
+[points."dsmc_e0.1_5nu0"]
+method = "dsmc"
+"system.restitution" = 0.1
+)");
+  ASSERT_EQ(s.points.size(), 3u);
+  EXPECT_EQ(s.points[0].name, "e0.1_5nu0");
+  EXPECT_EQ(s.points[1].name, "e0.1_1nu0");
+  EXPECT_EQ(s.points[2].name, "dsmc_e0.1_5nu0");
+  EXPECT_EQ(s.keys, (std::vector<std::string>{"system.restitution", "run.seed",
+                                              "system.volume_fraction", "method"}));
+  EXPECT_EQ(s.points[0].values, (std::vector<std::string>{"0.1", "1", "", "\"md\""}));
+  EXPECT_EQ(s.points[1].values, (std::vector<std::string>{"0.1", "", "0.0428", "\"md\""}));
+  EXPECT_EQ(s.points[2].values, (std::vector<std::string>{"0.1", "", "", "\"dsmc\""}));
+  EXPECT_EQ(s.points[0].config.run.seed, 1u);
+  EXPECT_EQ(s.points[1].config.system.volume_fraction, 0.0428);
+  EXPECT_EQ(s.points[1].config.run.data_sets, 7);
+  EXPECT_EQ(s.points[2].method, Method::dsmc);
+  EXPECT_EQ(s.points[0].method, Method::md);
+}
+
 TEST(SweepTable, FlattensNumbersAndDropsWallClock) {
   const nlohmann::json summary = {
       {"temperature", {{"mean", 1.5}, {"std", 0.1}}},

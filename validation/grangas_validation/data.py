@@ -20,14 +20,18 @@ KEEP = ("point", "method", "status", "restitution", "volume_fraction", "n_partic
         "collapse.tc_fraction", "provenance.")
 
 
-def _flatten(node, prefix, out):
-    if isinstance(node, dict):
-        for k, v in node.items():
-            _flatten(v, f"{prefix}.{k}" if prefix else k, out)
-    elif isinstance(node, bool):
-        out[prefix] = int(node)
-    elif isinstance(node, (int, float, str)) or node is None:
-        out[prefix] = node
+def _flatten(summary):
+    """The summary's numbers flattened as sweep.csv has them (grangas.sweep.summary_numbers,
+    the C++ of the sweep table), integers written as integers, and its text fields."""
+    from grangas.sweep import summary_numbers
+
+    out = {k: int(v) if v.is_integer() and abs(v) < 2 ** 53 else v
+           for k, v in summary_numbers(summary).items()}
+    out.update({k: summary[k] for k in ("method", "status") if isinstance(summary.get(k), str)})
+    for k, v in (summary.get("provenance") or {}).items():
+        if isinstance(v, str):
+            out[f"provenance.{k}"] = v
+    return out
 
 
 def _kept(name):
@@ -113,9 +117,7 @@ def collect(dirs):
             s = json.loads((run / "summary.json").read_text())
             if s.get("status", "ok") != "ok":
                 continue
-            flat = {}
-            _flatten(s, "", flat)
-            row = {k: v for k, v in flat.items() if _kept(k)}
+            row = {k: v for k, v in _flatten(s).items() if _kept(k)}
             row["point"] = run.name.removesuffix(".out")
             row.setdefault("method", "md")
             if row["method"] == "md":  # the DSMC has no positions, so no correlations

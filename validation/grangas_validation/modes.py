@@ -29,16 +29,11 @@ def shell_modes(n2):
 
 def mode_energies(pos, vel, box_length, n):
     """(longitudinal, transverse per component) |j_k|^2 / (N T) of mode n, velocities taken
-    relative to their mean, T = <|v|^2> / 3 of those."""
-    pos, vel = np.asarray(pos, float), np.asarray(vel, float)
-    vel = vel - vel.mean(axis=0)
-    count = len(vel)
-    temp = float((vel ** 2).sum()) / (3 * count)
-    k = 2 * np.pi / box_length * np.asarray(n, float)
-    j = (vel * np.exp(-1j * (pos @ k))[:, None]).sum(axis=0)
-    jl = np.dot(j, k / np.linalg.norm(k))
-    jt2 = float(np.vdot(j, j).real) - abs(jl) ** 2
-    return abs(jl) ** 2 / (count * temp), jt2 / (2 * count * temp)
+    relative to their mean, T = <|v|^2> / 3 of those (grangas.measure.mode_energies, the C++
+    of the free-cooling protocol's mode temperatures)."""
+    from grangas import measure
+
+    return measure.mode_energies(np.asarray(pos, float), np.asarray(vel, float), box_length, n)
 
 
 def final_state(run_dir):
