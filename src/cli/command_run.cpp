@@ -23,6 +23,7 @@
 #include "run/run.hpp"
 #include "run/stop.hpp"
 #include "sweep/mpi_run.hpp"
+#include "sweep/mpi_transport.hpp"
 
 namespace grangas::cli {
 
@@ -37,6 +38,18 @@ struct RunArgs {
   bool dry_run = false;
   int threads = 0;
 };
+
+// Under mpirun: the run's own validation, as run_dir does (a rank runs one replica at a time);
+// rank 0 reports a refusal once, the others return false.
+bool validate_on_ranks(const Config& config, int threads) {
+  try {
+    validate_run(config, run_check_options(config, 1, threads));
+  } catch (const InputError&) {
+    if (launcher_rank() != 0) return false;
+    throw;
+  }
+  return true;
+}
 
 int run_command(const RunArgs& args) {
   if (!args.resume_dir.empty()) {
@@ -55,7 +68,10 @@ int run_command(const RunArgs& args) {
         throw InputError("--resume DIR --set: extend the run without mpirun, then resume it there");
       return extend_simulation(options, args.overrides);
     }
-    if (mpi_launched()) return run_replicas_mpi(config, options);
+    if (mpi_launched()) {
+      if (!validate_on_ranks(config, args.threads)) return kExitInputError;
+      return run_replicas_mpi(config, options);
+    }
     return resume_simulation(options);
   }
   const Config config = load_config(args.config_path, args.overrides);
@@ -83,7 +99,10 @@ int run_command(const RunArgs& args) {
   options.engine_threads = args.threads;
   if (!is_prepared_dir(options.out_dir, args.config_path)) check_out_dir(options.out_dir, true);
   install_stop_handlers();
-  if (mpi_launched()) return run_replicas_mpi(config, options);
+  if (mpi_launched()) {
+    if (!validate_on_ranks(config, args.threads)) return kExitInputError;
+    return run_replicas_mpi(config, options);
+  }
   return run_simulation(config, options);
 }
 

@@ -244,5 +244,24 @@ TEST_F(Sweep, ReplicasPoolTheirDataSetsOnThreadsAndOnRanks) {
   EXPECT_EQ(h5_datasets(b / "results.h5"), h5_datasets(a / "results.h5"));
 }
 
+// Under mpirun a run gets the validation of the serial run: a steady run without forcing at
+// e < 1 (which cannot hold) is refused once, exit 2, nothing written.
+TEST_F(Sweep, MpiRunRefusesWhatTheSerialRunRefuses) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
+  const fs::path out = dir_ / "out";
+  EXPECT_EQ(run(mpi({GRANGAS_EXE, "run", "--out", out.string(), "-q", "--set",
+                     "system.n_particles=300", "--set", "forcing.kind=none"},
+                    2),
+                dir_ / "mpi.log"),
+            2)
+      << slurp(dir_ / "mpi.log");
+  const std::string log = slurp(dir_ / "mpi.log");
+  // Said once, by rank 0 (mpirun adds its own lines about the exit code).
+  const size_t first = log.find("grangas: error: forcing.kind = \"none\"");
+  EXPECT_NE(first, std::string::npos) << log;
+  EXPECT_EQ(log.find("grangas: error:", first + 1), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 }  // namespace
 }  // namespace grangas
