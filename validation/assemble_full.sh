@@ -35,19 +35,9 @@ case $what in
     trap 'rm -rf "$tmp"' EXIT
     p="$py -m grangas_validation"
     $p collect $here/full_table.csv "${dirs[@]}" --out $here/full_table.csv
-    dens="$here/density_scan/scan_e0.5.csv $here/density_scan/scan_e0.1.csv $here/density_scan/dsmc.csv"
-    $p table --paper-set $here/full_table.csv --density $dens --out $here/table_full.md
-    # The run table quoted in README.md (checked verbatim by validation.test_table).
-    old=$($py -c "import json; print(' '.join(json.load(open('$here/table_sources.json'))['runs'].get('old_start', [])))")
-    $p runs $here/full_table.csv --old-start $old --out "$tmp/runs.md"
-    $py - "$here/README.md" "$tmp/runs.md" <<'PY'
-import sys
-readme, runs = sys.argv[1], open(sys.argv[2]).read()
-t = open(readme).read()
-a = t.index("| e | ν | N | a2 | a4 |")
-b = t.index("\n\n", t.index("| DSMC: e", a)) + 1
-open(readme, "w").write(t[:a] + runs + t[b:])
-PY
+    # table_full.md, and the run table quoted in README.md (both checked verbatim by
+    # validation.test_table), from the tables table_sources.json names.
+    $p tables --sources $here/table_sources.json
     at5=()
     for d in "${dirs[@]}"; do case $(basename "$d") in e*_5nu0) at5+=("$d") ;; esac; done
     if [ ${#at5[@]} -gt 0 ]; then

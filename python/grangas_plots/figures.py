@@ -12,13 +12,15 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 
+from grangas._core import core
 from grangas_plots import fig_cooling, report
 from grangas_plots.loader import RunError, discover_runs
 from grangas_plots.recorder import CannotDraw, Recorder
 from grangas_plots.registry import FIGURES
 from grangas_plots.selection import Selection
 
-EXIT_OK, EXIT_FAILURE, EXIT_INPUT = 0, 1, 2
+# The exit codes of core/exit_codes.hpp, from the compiled module (spelled nowhere else).
+EXIT_OK, EXIT_FAILURE, EXIT_INPUT = core.EXIT_OK, core.EXIT_FAILURE, core.EXIT_INPUT_ERROR
 
 
 def _remove_stale(out_dir, stem):

@@ -206,3 +206,26 @@ def test_alpha_verdict_weighs_whether_alpha_was_still_drifting():
     assert alpha_range([run(0.9, 0.40, 0.40, se=0.03)])["verdict"] == "disagrees"
     # Drift within 2 sigma is no drift: 0.40 vs 0.38 with se 0.01 each (1.4 sigma).
     assert alpha_range([run(0.9, 0.40, 0.38)])["verdict"] == "disagrees"
+
+
+def test_tables_regenerates_the_committed_tables_unchanged(tmp_path):
+    # `python3 -m grangas_validation tables`, the one command behind docs/reproduction's
+    # statement tables, run on a copy: every file it writes comes out as committed; and it does
+    # rewrite them (a stale table.md and run table are replaced).
+    import shutil
+    repo = tmp_path / "repo"
+    shutil.copytree(ROOT / "docs" / "reproduction", repo / "docs" / "reproduction")
+    here = repo / "docs" / "reproduction"
+    (here / "table.md").write_text("stale\n")
+    readme = (here / "README.md").read_text()
+    stale = readme.replace("| 0.1 | 1ν₀ | 95,495 |", "| 0.1 | 1ν₀ | 1 |", 1)
+    assert stale != readme
+    (here / "README.md").write_text(stale)
+    cwd = os.getcwd()
+    os.chdir(repo)  # the sources are named relative to the repository
+    try:
+        assert reproduction.main(["tables"]) == 0
+    finally:
+        os.chdir(cwd)
+    for name in ("table.md", "table_full.md", "README.md", "density_scan.png"):
+        assert (here / name).read_bytes() == (ROOT / "docs" / "reproduction" / name).read_bytes(), name
