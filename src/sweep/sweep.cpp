@@ -55,6 +55,7 @@ void check_sweep_memory(const SweepSpec& spec, int jobs) {
   const size_t at_once = std::clamp<size_t>(size_t(std::max(1, jobs)), 1, spec.points.size());
   std::vector<std::pair<double, std::string>> need;
   for (const SweepPoint& pt : spec.points) {
+    if (pt.method != Method::md) continue;  // the engine's model (run/memory_estimate.hpp)
     const int engine_threads =
         at_once > 1 && pt.config.engine.threads == 0 ? int(std::max<size_t>(1, hw / at_once)) : 0;
     const RunCheckOptions o = run_check_options(pt.config, 0, engine_threads);
@@ -64,6 +65,7 @@ void check_sweep_memory(const SweepSpec& spec, int jobs) {
   }
   std::sort(need.begin(), need.end(), std::greater<>());
   double total = 0;
+  if (need.empty()) return;
   for (size_t k = 0; k < at_once && k < need.size(); ++k) total += need[k].first;
   const MachineMemory have = machine_memory();
   if (have.available <= 0 || total <= have.available) return;

@@ -298,10 +298,13 @@ SweepSpec parse_sweep(const std::string& text, const std::string& source) {
       if (spec.keys[k] == "method" && pt.values[k].empty()) pt.values[k] = "\"md\"";
     try {
       pt.config = parse_config(config_text, overrides);
-      // The run's own plan checks (run/plan_checks.hpp); memory is the sweep's (sweep.cpp).
-      RunCheckOptions check;
-      check.memory = false;
-      validate_run(pt.config, check);
+      // An MD point: the run's own plan checks (run/plan_checks.hpp; memory is the sweep's,
+      // sweep.cpp). A DSMC point has the checks of grangas dsmc, not the engine's.
+      if (pt.method == Method::md) {
+        RunCheckOptions check;
+        check.memory = false;
+        validate_run(pt.config, check);
+      }
     } catch (const InputError& e) {
       throw InputError(fmt::format("sweep point '{}': {}", quote_value(pt.name), e.what()));
     }

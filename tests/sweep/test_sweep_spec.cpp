@@ -91,6 +91,19 @@ TEST(SweepSpec, BadInputNamesTheKeyOrThePoint) {
   expect_error(big, "more than 10000 points");  // 6^6 points, refused before any is parsed
 }
 
+// MD points get the run's plan checks up front (a run that cannot be steady, an engine too
+// dilute); a DSMC point is not an engine run and keeps grangas dsmc's own checks.
+TEST(SweepSpec, MdPointsGetTheRunsPlanChecksDsmcPointsDoNot) {
+  expect_error("[grid]\n\"forcing.kind\" = [\"white_noise\", \"none\"]\n",
+               "sweep point 'kind=none': forcing.kind = \"none\" with system.restitution");
+  expect_error("[grid]\n\"run.data_sets\" = [4, 1e15]\n",
+               "sweep point 'data_sets=1000000000000000': run.equilibration + run.data_sets");
+  const char* dilute = "[base.system]\nvolume_fraction = 1e-8\n[grid]\nmethod = [\"dsmc\"]\n";
+  EXPECT_NO_THROW(parse_sweep(dilute));
+  expect_error("[base.system]\nvolume_fraction = 1e-8\n[grid]\nmethod = [\"md\"]\n",
+               "system.volume_fraction = 1e-08 is outside the allowed range [1e-07, 0.49]");
+}
+
 TEST(SweepSpec, BadMethodsAndPoints) {
   expect_error("[grid]\nmethod = [\"md\", \"mc\"]\n",
                "grid.\"method\" = \"mc\" must be \"md\" or \"dsmc\"");
