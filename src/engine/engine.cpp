@@ -13,7 +13,7 @@
 namespace grangas {
 
 Engine::Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
-               double start_time, uint64_t kick_step)
+               double start_time, uint64_t kick_step, const std::vector<uint8_t>& species)
     : p_(p),
       n_(uint32_t(pos.size())),
       e_(p.restitution),
@@ -22,6 +22,14 @@ Engine::Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::v
   if (pos.size() != vel.size() || n_ < 2)
     throw std::invalid_argument("Engine: need N >= 2 particles");
   setup();
+  if (!species.empty()) {
+    if (species.size() != n_ || !mix_)
+      throw std::invalid_argument("Engine: one species per particle, of a given mixture");
+    for (uint32_t k = 0; k < n_; ++k) {
+      if (species[k] >= pt_.k) throw std::invalid_argument("Engine: species index out of range");
+      species_[k] = species[k];
+    }
+  }
   const double l = p_.box_length;
   for (uint32_t k = 0; k < n_; ++k) {
     Particle& a = part_[k];
@@ -58,6 +66,13 @@ void Engine::setup() {
       !(p_.list_headroom >= 1 && p_.list_headroom < 1e6))
     throw std::invalid_argument(
         "Engine: list_skin must be in [0, 1e6) and list_headroom in [1, 1e6)");
+  check_mixture(p_.mixture);
+  mix_ = !p_.mixture.empty();
+  if (mix_) pt_.build(p_.mixture, p_.restitution);
+  species_.assign(mix_ ? n_ : 0, 0);
+  // Cells at least the largest contact distance wide (sigma = 1 without species), so that
+  // every partner of a particle is in its 27 cells.
+  const double sigma_max = p_.mixture.max_diameter();
   const double l = p_.box_length;
   const double density = n_ / (l * l * l);
   // Cells hold ~cell_occupancy particles, but are never below sigma nor fewer than 3 a side.
@@ -66,8 +81,8 @@ void Engine::setup() {
   double width = std::cbrt(occupancy / density);
   // With near-pair lists the event loop does not scan cells: wider cells only cost the batch
   // more pairs, and give the lists room for the distance fast particles cover in an interval.
-  if (batches && p_.list_skin > 0) width = std::max(width, 1.0 + p_.list_skin);
-  grid_.init(l, std::max(1.0, std::min(width, l / 3)), n_);
+  if (batches && p_.list_skin > 0) width = std::max(width, sigma_max + p_.list_skin);
+  grid_.init(l, std::max(sigma_max, std::min(width, l / 3)), n_);
   part_.resize(n_);
   id_.resize(n_);
   ev_.assign(n_, Event{EventTree::kNever, EventTree::kNever, 0, 0, 0, 0, 1});
@@ -106,7 +121,7 @@ bool Engine::advance_to(double t, const Interrupt& interrupt) {
       rebuild();
       in_segment_ = true;
     }
-    if (!run_events(interrupt)) return false;
+    if (!(mix_ ? run_events<true>(interrupt) : run_events<false>(interrupt))) return false;
     sync_all(stop_);
     in_segment_ = false;
     if (stop_ >= t) return true;
@@ -125,6 +140,7 @@ void Engine::canonicalize() {
   collapse_t0_ = t_now_;
 }
 
+template <bool kMix>
 bool Engine::run_events(const Interrupt& interrupt) {
   const uint64_t mask = p_.interrupt_every - 1;
   for (;;) {
@@ -148,17 +164,17 @@ bool Engine::run_events(const Interrupt& interrupt) {
       if (e.t_coll <= e.t_cross) {
         const uint32_t j = e.partner;
         if (ev_[j].stamp == e.partner_stamp) {
-          collide(i, j, t);
+          collide<kMix>(i, j, t);
         } else {  // the partner changed course since: predict again (lazy invalidation)
           ++stats_.stale_events;
           if (listed_)
-            predict_list(i, CellGrid::kNone);
+            predict_list<kMix>(i, CellGrid::kNone);
           else
-            predict_cells(i, 0, 0, CellGrid::kNone);
+            predict_cells<kMix>(i, 0, 0, CellGrid::kNone);
           schedule(i);
         }
       } else {
-        cross(i, t);
+        cross<kMix>(i, t);
       }
     }
     // Checked after the event, so that a continued call starts with the next one.
@@ -167,6 +183,7 @@ bool Engine::run_events(const Interrupt& interrupt) {
   }
 }
 
+template <bool kMix>
 void Engine::collide(uint32_t i, uint32_t j, double t) {
   Particle& a = part_[i];
   Particle& b = part_[j];
@@ -177,7 +194,9 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   for (int k = 0; k < 3; ++k) dr[k] -= dr[k] > half ? l : (dr[k] < -half ? -l : 0.0);
   const Vec3 n = (1.0 / norm(dr)) * dr;
   const double gn = dot(a.v - b.v, n);  // normal approach speed
-  double e = e_;
+  // The species path: the pair's table row (read here only, never in a free flight).
+  [[maybe_unused]] const uint32_t pair = kMix ? species_[i] * pt_.k + species_[j] : 0;
+  double e = kMix ? pt_.e[pair] : e_;
   if (gn < p_.guard_speed) {  // collapse guard: a vanishing normal speed collides elastically
     e = 1.0;
     ++stats_.guarded_collisions;
@@ -194,13 +213,28 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   for (double edge = 10.0 * p_.speed_unit; bin > 0 && !(gn >= edge); edge *= 0.1) --bin;
   ++stats_.approach_speed[size_t(bin)];
   if (gn > 0) {
-    const double jn = 0.5 * (1.0 + e) * gn;  // impulse on b (reduced mass 1/2)
-    a.v -= jn * n;
-    b.v += jn * n;
-    const double loss = 0.25 * (1.0 - e * e) * gn * gn;  // (1-e^2) g_n^2 / 4
-    ke_ -= loss;
-    stats_.dissipated_energy += loss;
-    stats_.virial += jn;  // sigma * J with sigma = 1
+    if constexpr (kMix) {
+      // The momentum-conserving rule of the reduced mass mu = m_a m_b / (m_a + m_b): normal
+      // impulse J = (1 + e) mu g_n, energy loss (1 - e^2) mu g_n^2 / 2. With m = 1 every
+      // product below equals the monodisperse one bit for bit (mu = 1/2 and x / 1 = x).
+      const double ma = pt_.mass[species_[i]], mb = pt_.mass[species_[j]];
+      const double mu = ma * mb / (ma + mb);
+      const double jn = (1.0 + e) * mu * gn;  // impulse on b
+      a.v -= (jn / ma) * n;
+      b.v += (jn / mb) * n;
+      const double loss = 0.5 * mu * (1.0 - e * e) * gn * gn;
+      ke_ -= loss;
+      stats_.dissipated_energy += loss;
+      stats_.virial += pt_.sigma[pair] * jn;
+    } else {
+      const double jn = 0.5 * (1.0 + e) * gn;  // impulse on b (reduced mass 1/2)
+      a.v -= jn * n;
+      b.v += jn * n;
+      const double loss = 0.25 * (1.0 - e * e) * gn * gn;  // (1-e^2) g_n^2 / 4
+      ke_ -= loss;
+      stats_.dissipated_energy += loss;
+      stats_.virial += jn;  // sigma * J with sigma = 1
+    }
   }
   ++stats_.collisions;
   ++ev_[i].stamp;
@@ -209,10 +243,10 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
   // They separate after the collision, so neither can hit the other again until one of
   // them changes course: skip the pair (this also keeps e = 0 pairs from re-colliding).
   if (listed_ && (norm2(a.v) > list_vb2_ || norm2(b.v) > list_vb2_)) {
-    relist(t, i, j);  // the lists hold while no speed exceeds their bound: re-make them now
+    relist<kMix>(t, i, j);  // the lists hold while no speed exceeds their bound: re-make them now
   } else {
-    predict_apart(i, j);
-    predict_apart(j, i);
+    predict_apart<kMix>(i, j);
+    predict_apart<kMix>(j, i);
   }
   // Only collisions count towards the collapse detector: kicks and crossings at a high rate
   // are no collapse (a tiny forcing.kick_interval made 2^20 kick events look like one).
@@ -221,16 +255,18 @@ void Engine::collide(uint32_t i, uint32_t j, double t) {
 
 // Particle p's next event after its collision with q, which it cannot hit again before one
 // of them changes course (on lists or on cells, as the interval runs).
+template <bool kMix>
 void Engine::predict_apart(uint32_t p, uint32_t q) {
   if (listed_) {
-    predict_list(p, q);
+    predict_list<kMix>(p, q);
   } else {
-    predict_cells(p, 0, 0, q);
+    predict_cells<kMix>(p, 0, 0, q);
     predict_crossing(p);
   }
   schedule(p);
 }
 
+template <bool kMix>
 void Engine::cross(uint32_t i, double) {
   Particle& a = part_[i];
   const Event& e = ev_[i];
@@ -252,10 +288,15 @@ void Engine::cross(uint32_t i, double) {
   grid_.remove(part_.data(), i, grid_.linear(old_cell));
   grid_.insert(part_.data(), i, grid_.linear(a.cell));
   ++stats_.cell_crossings;
-  predict_cells(i, k, d, CellGrid::kNone);
+  predict_cells<kMix>(i, k, d, CellGrid::kNone);
   predict_crossing(i);
   schedule(i);
 }
+
+template bool Engine::run_events<false>(const Interrupt&);
+template bool Engine::run_events<true>(const Interrupt&);
+template void Engine::predict_apart<false>(uint32_t, uint32_t);
+template void Engine::predict_apart<true>(uint32_t, uint32_t);
 
 void Engine::system_event(double t) {
   const uint64_t step = kick_step_++;
@@ -280,13 +321,17 @@ void Engine::check_collapse() {
 
 double Engine::kinetic_energy() const {
   double s = 0;
-  for (const Particle& a : part_) s += norm2(a.v);
+  if (mix_) {
+    for (uint32_t k = 0; k < n_; ++k) s += pt_.mass[species_[k]] * norm2(part_[k].v);
+  } else {
+    for (const Particle& a : part_) s += norm2(a.v);
+  }
   return 0.5 * s;
 }
 
 Vec3 Engine::momentum() const {
   Vec3 s{0, 0, 0};
-  for (const Particle& a : part_) s += a.v;
+  for (uint32_t k = 0; k < n_; ++k) s += (mix_ ? pt_.mass[species_[k]] : 1.0) * part_[k].v;
   return s;
 }
 
@@ -340,7 +385,8 @@ double Engine::min_pair_distance_all_pairs() const {
         dr[k] -= l * std::floor(dr[k] / l);
         if (dr[k] > half) dr[k] -= l;
       }
-      best = std::min(best, norm2(dr));
+      best =
+          std::min(best, norm2(dr) / (mix_ ? pt_.sigma2[species_[i] * pt_.k + species_[j]] : 1.0));
     }
   }
   return std::sqrt(best);
@@ -379,8 +425,9 @@ size_t Engine::bytes() const {
   }
   size_t chunk_bytes = 0;
   for (const auto& c : chunk_order_) chunk_bytes += c.capacity() * 4;
-  return part_.capacity() * sizeof(Particle) + id_.capacity() * 4 + ev_.capacity() * sizeof(Event) +
-         index_of_id_.capacity() * 4 + grid_.bytes() + tree_.bytes() +
+  return part_.capacity() * sizeof(Particle) + id_.capacity() * 4 + species_.capacity() +
+         ev_.capacity() * sizeof(Event) + index_of_id_.capacity() * 4 + grid_.bytes() +
+         tree_.bytes() +
          (kick_slots_.capacity() + kick_ids_.capacity() + cell_start_.capacity()) * 4 +
          kick_xi_.capacity() * sizeof(Vec3) + (forcing_ ? forcing_->bytes() : 0) + chunk_bytes +
          batch_.bytes() + near_.bytes() + ahead_bytes;

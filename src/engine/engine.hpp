@@ -1,7 +1,8 @@
 // engine/engine.hpp — event-driven MD of smooth inelastic hard spheres in a periodic cube.
 //
 // What it offers: Engine, which advances N spheres (sigma = 1, m = 1, restitution e, no
-// rotation) with pair collisions, cell crossings and white-noise kicks (forcing/) in one
+// rotation; or a mixture of species with their own sigma_s, m_s and e_st, engine/species.hpp)
+// with pair collisions, cell crossings and white-noise kicks (forcing/) in one
 // calendar, and hands out the state as a Snapshot. It knows nothing of analysis or files.
 //
 // Design, as in the fastest event-driven codes: cell lists; one pending event per particle
@@ -34,6 +35,7 @@
 #include "engine/huge_alloc.hpp"
 #include "engine/near_list.hpp"
 #include "engine/particle.hpp"
+#include "engine/species.hpp"
 #include "forcing/white_noise.hpp"
 
 namespace grangas {
@@ -80,6 +82,11 @@ struct EngineParams {
   // The pair kernel of the batch re-prediction: Auto = vector (AVX2 if the CPU has it, else
   // the x86-64 baseline), or forced. Results are bit for bit the same for every choice.
   enum class Simd { Auto, Baseline, Scalar } simd = Simd::Auto;
+  // Species (engine/species.hpp): empty = the monodisperse gas, on its own code path. Given,
+  // the event loop, the batch kernels and the kicks run their species instances (chosen once
+  // per engine), with contact at sigma_ij = (sigma_i + sigma_j) / 2 and cells at least
+  // sigma_max wide; a kick gives the pair +-xi in momentum (velocity +-xi / m_s).
+  Mixture mixture;
 };
 
 // Collisions per decade of the normal approach speed g_n / speed_unit: bin 0 below 1e-13
@@ -94,7 +101,7 @@ struct EngineStats {
   std::array<uint64_t, kSpeedBins> approach_speed{};
   uint64_t kicks = 0, kick_events = 0, rebuilds = 0;
   double injected_energy = 0, dissipated_energy = 0;
-  double virial = 0;       // sum over collisions of sigma * |normal impulse| (pressure)
+  double virial = 0;       // sum over collisions of sigma_ij * |normal impulse| (pressure)
   double ke_integral = 0;  // integral of the total kinetic energy over time
 };
 
@@ -106,11 +113,13 @@ struct CollisionRecord {
 
 class Engine {
  public:
+  // species[k]: the species of particle k (< p.mixture.size()); empty = all species 0.
   Engine(const EngineParams& p, const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
-         double start_time = 0, uint64_t kick_step = 0);
+         double start_time = 0, uint64_t kick_step = 0, const std::vector<uint8_t>& species = {});
   // The engine that save_state() wrote, continuing bit for bit (p: the same parameters, but
   // F and the near-pair list parameters are taken from the state; a version-2 state, written
-  // before the lists, runs without them). Throws std::invalid_argument if the bytes are not
+  // before the lists, runs without them; the species must be the state's, and a state
+  // written before species is monodisperse). Throws std::invalid_argument if the bytes are not
   // such a state.
   Engine(const EngineParams& p, std::string_view state);
   ~Engine();  // out of line, as the moves: KickAhead is complete only in the engine's files
@@ -134,9 +143,12 @@ class Engine {
   double time() const { return t_now_; }
   uint32_t size() const { return n_; }
   const EngineStats& stats() const { return stats_; }
-  double kinetic_energy() const;  // exact sum, O(N)
-  Vec3 momentum() const;          // exact sum, O(N)
-  Snapshot snapshot() const;      // positions and velocities at time()
+  double kinetic_energy() const;  // exact sum of m v^2 / 2, O(N)
+  Vec3 momentum() const;          // exact sum of m v, O(N)
+  // The species model as run (empty: monodisperse), and particle id's species (0 if none).
+  const Mixture& mixture() const { return p_.mixture; }
+  uint32_t species_of(uint32_t id) const { return mix_ ? species_[index_of_id_[id]] : 0; }
+  Snapshot snapshot() const;  // positions and velocities at time()
   // The same positions and velocities indexed by id, into pos and vel (resized to N): what a
   // checkpoint stores, without the snapshot's copy.
   void state_by_id(std::vector<Vec3>& pos, std::vector<Vec3>& vel) const;
@@ -150,7 +162,8 @@ class Engine {
   void restore_stats(const EngineStats& s) { stats_ = s; }
   uint64_t kick_step() const { return kick_step_; }
   double next_kick_time() const { return next_kick_; }
-  // Smallest pair distance over all pairs, O(N^2): the overlap check of the tests.
+  // Smallest pair distance over all pairs in units of the pair's contact distance sigma_ij
+  // (< 1: an overlap), O(N^2): the overlap check of the tests.
   double min_pair_distance_all_pairs() const;
   size_t bytes() const;
   // Frees the scratch arrays of the kicks and the batch re-prediction (with global kicks ~80
@@ -168,16 +181,23 @@ class Engine {
   void setup();  // everything that follows from p_ and n_ alone
   template <class W>
   void write_state(W& w) const;  // the state's layout, into a codec::Writer or Counter
-  void read_lists(codec::Reader& r);  // the near-pair lists of a listed state
+  void read_lists(codec::Reader& r, uint32_t version);  // the near-pair lists of a listed state
   // events (engine.cpp)
+  // kMix: the species path (contact distances, masses and restitutions from the tables);
+  // false: the monodisperse one, the code it always was. Chosen once per advance_to().
+  template <bool kMix>
   bool run_events(const Interrupt& interrupt);
   void canonicalize();
+  template <bool kMix>
   void collide(uint32_t i, uint32_t j, double t);
+  template <bool kMix>
   void predict_apart(uint32_t p, uint32_t q);  // p's next event after colliding with q
+  template <bool kMix>
   void cross(uint32_t i, double t);
   void system_event(double t);
   void check_collapse();
   // prediction (predict.cpp)
+  template <bool kMix>
   void predict_cells(uint32_t i, int axis, int dir, uint32_t skip);  // dir 0: all 27 cells
   void predict_crossing(uint32_t i);
   void schedule(uint32_t i);
@@ -206,19 +226,27 @@ class Engine {
   // near-pair lists (near_lists.cpp)
   void choose_lists(double vmax2);
   void build_lists(uint32_t chunks);
-  void refresh_cells();   // after a listed interval: positions into [0, L), cells from them
+  void refresh_cells();  // after a listed interval: positions into [0, L), cells from them
   uint32_t wrapped_cell(Particle& a) const;      // a.r into [0, L); the cell of that position
   void move_to_cell(uint32_t k, uint32_t cell);  // onto the list of `cell` (if not already)
   // A collision of i and j at t made a speed pass the lists' bound: synchronise, re-predict all.
+  template <bool kMix>
   void relist(double t, uint32_t i, uint32_t j);
+  template <bool kMix>
   void predict_list(uint32_t i, uint32_t skip);  // against the near-pair list only
-  template <bool kVector, bool kList>
+  template <bool kVector, bool kList, bool kMix>
   void offer_layer(uint32_t cz);
+  template <bool kMix>
   void offer_layer_avx2(uint32_t cz);
+  template <bool kMix>
   void offer_layer_sse2(uint32_t cz);
+  template <bool kMix>
   void offer_layer_scalar(uint32_t cz);
+  template <bool kMix>
   void offer_layer_avx2_list(uint32_t cz);
+  template <bool kMix>
   void offer_layer_sse2_list(uint32_t cz);
+  template <bool kMix>
   void offer_layer_scalar_list(uint32_t cz);
   void select_kernels();
   void reorder();
@@ -238,6 +266,11 @@ class Engine {
   EngineParams p_;
   uint32_t n_;
   double e_;
+  // The species path (p_.mixture given): the pair tables and each particle's species, by
+  // array index (permuted with the particles; one byte, off the hot line).
+  bool mix_ = false;
+  PairTables pt_;
+  std::vector<uint8_t, detail::HugeAlloc<uint8_t>> species_;
   std::vector<Particle, detail::HugeAlloc<Particle>> part_;
   std::vector<uint32_t, detail::HugeAlloc<uint32_t>>
       id_;  // stable label of the particle at each array index
@@ -255,14 +288,17 @@ class Engine {
   // on |v|^2 they hold for, and their reach ((1 + delta)^2 - 1 on the gap |dr|^2 - 1).
   bool listed_ = false;
   NearList near_;
-  double list_vb2_ = 0, list_gap_ = 0;
-  std::unique_ptr<WorkerPool> pool_;                // threads of the batch work
+  // list_pad_: their reach beyond contact, delta with its round-off margin (the species path's
+  // test |dr| < sigma_ij + pad; the monodisperse one's is list_gap_, (1 + pad)^2 - 1).
+  double list_vb2_ = 0, list_gap_ = 0, list_pad_ = 0;
+  std::unique_ptr<WorkerPool> pool_;  // threads of the batch work
   // Global kicks on more than one thread: the next kick's draws, made during the event loop
   // (engine/kick_ahead.hpp, kicks.cpp).
   struct KickAhead;
   std::unique_ptr<KickAhead> ahead_;
   // The kernel of rebuild() (select_kernels); [1]: the one that also makes near-pair lists.
   void (Engine::*offer_layer_[2])(uint32_t) = {nullptr, nullptr};
+  int kernel_ = 0;  // 0 scalar, 1 sse2, 2 avx2
   EngineStats stats_;
   double t_now_ = 0, ke_ = 0;  // ke_: running total kinetic energy
   double horizon_ = EventTree::kNever;

@@ -23,7 +23,9 @@ namespace {
 constexpr uint32_t kMagic = 0x474E4553;  // "SENG"
 // Version 2 adds the TC counter, the approach-speed histogram and the TC model's memory.
 // Version 3 adds the near-pair lists of an interval run on them (and their wider cells).
-constexpr uint32_t kVersion = 3;
+// Version 4 adds the species: K, each species' diameter and mass, each particle's species
+// (K = 0: monodisperse, no per-particle field) and the lists' reach beyond contact.
+constexpr uint32_t kVersion = 4;
 
 template <class W>
 void put_stats(W& w, const EngineStats& s) {
@@ -82,6 +84,11 @@ void Engine::write_state(W& w) const {
   w.u32(grid_.per_side());
   w.f64(p_.list_skin);  // v3: the lists' parameters (the skin sets the cells), as run
   w.f64(p_.list_headroom);
+  w.u32(p_.mixture.size());  // v4: the species (the pair restitutions are parameters)
+  for (const SpeciesParams& sp : p_.mixture.species) {
+    w.f64(sp.diameter);
+    w.f64(sp.mass);
+  }
   for (double v :
        {t_now_, ke_, next_kick_, stop_, target_, segment_t0_, collapse_t0_, noise_strength()})
     w.f64(v);
@@ -99,6 +106,7 @@ void Engine::write_state(W& w) const {
     w.u32(a.cell);
     w.u32(a.next);
     w.u32(id_[k]);
+    if (mix_) w.u32(species_[k]);
     const Event& e = ev_[k];
     w.f64(e.t_coll);
     w.f64(e.t_cross);
@@ -112,6 +120,7 @@ void Engine::write_state(W& w) const {
   if (listed_) {
     w.f64(list_vb2_);
     w.f64(list_gap_);
+    w.f64(list_pad_);
     for (uint32_t v : near_.offsets()) w.u32(v);
     for (uint32_t v : near_.entries()) w.u32(v);
   }
@@ -135,6 +144,15 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
         bad("near-pair list parameters out of range");
     } else {
       p_.list_skin = 0;  // its cells were those of no lists
+    }
+    // The species are the particles' own (a state before them is monodisperse): the
+    // parameters must name the same ones, bit for bit, since they set the cells and contacts.
+    const uint32_t species = version >= 4 ? r.u32("species count") : 0;
+    if (species != p_.mixture.size()) bad("species of other parameters");
+    for (uint32_t s = 0; s < species; ++s) {
+      const double d = r.f64("species"), m = r.f64("species");
+      if (d != p_.mixture.species[s].diameter || m != p_.mixture.species[s].mass)
+        bad("species of other parameters");
     }
     setup();
     if (m != grid_.per_side()) bad("cell grid of other parameters");
@@ -168,6 +186,11 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
       a.cell = r.u32("particles");
       a.next = r.u32("particles");
       const uint32_t id = r.u32("particles");
+      if (mix_) {
+        const uint32_t s = r.u32("particles");
+        if (s >= pt_.k) bad("species out of range");
+        species_[k] = uint8_t(s);
+      }
       Event& e = ev_[k];
       e.t_coll = r.f64("events");
       e.t_cross = r.f64("events");
@@ -184,7 +207,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
         if (!std::isfinite(a.r[d]) || !std::isfinite(a.v[d])) bad("particle not finite");
       // No particle holds more than the total kinetic energy (up to the running sum's
       // round-off): a damaged speed of 1e100 would make crossings that never advance time.
-      if (!(0.5 * norm2(a.v) <= ke_ * (1 + 1e-6) + 1e-300)) bad("speed above the total energy");
+      const double mass = mix_ ? pt_.mass[species_[k]] : 1.0;
+      if (!(0.5 * mass * norm2(a.v) <= ke_ * (1 + 1e-6) + 1e-300))
+        bad("speed above the total energy");
       // Between segments every particle is at time(); inside one, at its last event.
       const bool t_ok = in_segment_ ? segment_t0_ <= a.t && a.t <= t_now_ : a.t == t_now_;
       if (!t_ok || e.partner >= n_ || axis > 2 || (dir != 1 && dir != -1) || std::isnan(e.t_coll) ||
@@ -207,7 +232,7 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     std::vector<uint32_t> heads(cells);
     for (uint32_t& h : heads) h = r.u32("cell lists");
     if (!grid_.restore(heads, part_.data(), n_)) bad("cell lists inconsistent");
-    if (listed_) read_lists(r);
+    if (listed_) read_lists(r, version);
     if (r.left() != 0) bad("bytes after the end");
     if (forcing_) forcing_->set_strength(strength);
     if (in_segment_) {  // as rebuild() and schedule() leave them
@@ -221,11 +246,12 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
 
 // The near-pair lists: rows that start at 0, never shrink and end at the entry count;
 // partners that are particles and not the row's own; the bound and reach finite, >= 0.
-void Engine::read_lists(codec::Reader& r) {
+void Engine::read_lists(codec::Reader& r, uint32_t version) {
   list_vb2_ = r.f64("near-pair lists");
   list_gap_ = r.f64("near-pair lists");
+  list_pad_ = version >= 4 ? r.f64("near-pair lists") : std::sqrt(list_gap_ + 1.0) - 1.0;
   if (!(list_vb2_ >= 0 && list_vb2_ < EventTree::kNever && list_gap_ >= 0 &&
-        list_gap_ < EventTree::kNever))
+        list_gap_ < EventTree::kNever && list_pad_ >= 0 && list_pad_ < EventTree::kNever))
     bad("near-pair list bound out of range");
   if (r.left() / 4 < size_t(n_) + 1) bad("truncated near-pair lists");
   std::vector<uint32_t> offsets(size_t(n_) + 1), entries;

@@ -7,11 +7,11 @@
 
 namespace grangas {
 
-std::vector<Vec3> lattice_positions(uint32_t n, double box_length) {
+std::vector<Vec3> lattice_positions(uint32_t n, double box_length, double diameter) {
   uint32_t m = 1;
   while (4ull * m * m * m < n) ++m;
   const double a = box_length / m;  // cubic cell of the fcc lattice, 4 sites each
-  if (a / std::sqrt(2.0) < 1.0)
+  if (a / std::sqrt(2.0) < diameter)
     throw std::invalid_argument("lattice_positions: spheres do not fit on an fcc lattice");
   static constexpr double kBasis[4][3] = {{0, 0, 0}, {0.5, 0.5, 0}, {0.5, 0, 0.5}, {0, 0.5, 0.5}};
   // N of the S = 4 m^3 sites, evenly strided over the sites in (z, y, x, basis) order, so the
@@ -46,6 +46,33 @@ std::vector<Vec3> maxwellian_velocities(uint32_t n, double temperature, uint64_t
   }
   const double scale = std::sqrt(3.0 * n * temperature / sum2);
   for (auto& u : v) u *= scale;
+  return v;
+}
+
+}  // namespace grangas
+
+namespace grangas {
+
+std::vector<Vec3> maxwellian_velocities(uint32_t n, double temperature, uint64_t seed,
+                                        const std::vector<double>& masses) {
+  if (masses.size() != n) throw std::invalid_argument("maxwellian_velocities: one mass each");
+  std::vector<Vec3> v(n);
+  Vec3 p{0, 0, 0};
+  double total = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    RandomStream rng(seed, Stream::InitialVelocity, 0, i);
+    v[i] = (1.0 / std::sqrt(masses[i])) * Vec3{rng.normal(), rng.normal(), rng.normal()};
+    p += masses[i] * v[i];
+    total += masses[i];
+  }
+  const Vec3 u = (1.0 / total) * p;  // centre-of-mass velocity
+  double sum2 = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    v[i] -= u;
+    sum2 += masses[i] * norm2(v[i]);
+  }
+  const double scale = std::sqrt(3.0 * n * temperature / sum2);
+  for (auto& w : v) w *= scale;
   return v;
 }
 

@@ -15,6 +15,9 @@ namespace grangas {
 // re-prediction with the horizon at the next kick. The energy sums are taken over fixed
 // blocks of kSumBlock particles in memory order and the block sums added in block order,
 // so they do not depend on the number of threads.
+// With species, xi is the pair's momentum change (Barrat & Trizac's equal random force on
+// every grain): particle k's velocity changes by +-xi / m_k and its energy by
+// m_k (v . dv + |dv|^2 / 2); with m = 1 these are the monodisperse numbers bit for bit.
 void Engine::global_kick(double t, uint64_t step) {
   constexpr uint32_t kSumBlock = 4096;
   const uint32_t pairs = forcing_->pairs();
@@ -57,8 +60,18 @@ void Engine::global_kick(double t, uint64_t step) {
           const uint32_t cell = wrapped_cell(a);
           if (cell != a.cell) moved[c].push_back(uint64_t(k) << 32 | cell);
         }
-        s += norm2(a.v);
         const uint32_t slot = slots[id_[k]];
+        if (mix_) {
+          const double m = pt_.mass[species_[k]];
+          s += m * norm2(a.v);
+          if (slot == WhiteNoise::kNotKicked) continue;
+          const Vec3 dv =
+              pt_.inv_mass[species_[k]] * ((slot & 1u) ? -xi[slot >> 1] : xi[slot >> 1]);
+          g += m * (dot(a.v, dv) + 0.5 * norm2(dv));
+          a.v += dv;
+          continue;
+        }
+        s += norm2(a.v);
         if (slot == WhiteNoise::kNotKicked) continue;
         const Vec3 dv = (slot & 1u) ? -xi[slot >> 1] : xi[slot >> 1];
         g += dot(a.v, dv) + 0.5 * norm2(dv);
@@ -124,16 +137,21 @@ void Engine::few_kicks(double t, uint64_t step) {
   forcing_->select_few(step, kick_ids_);
   double gain = 0;
   for (uint32_t k = 0; k < kick_ids_.size(); ++k) {
-    Particle& a = part_[index_of_id_[kick_ids_[k]]];
+    const uint32_t i = index_of_id_[kick_ids_[k]];
+    Particle& a = part_[i];
     advance(a, t);
-    const Vec3 dv = forcing_->kick_for_slot(step, k);
-    gain += dot(a.v, dv) + 0.5 * norm2(dv);
+    const double m = mix_ ? pt_.mass[species_[i]] : 1.0;  // as global_kick()
+    const Vec3 dv = (mix_ ? pt_.inv_mass[species_[i]] : 1.0) * forcing_->kick_for_slot(step, k);
+    gain += m * (dot(a.v, dv) + 0.5 * norm2(dv));
     a.v += dv;
     ++ev_[index_of_id_[kick_ids_[k]]].stamp;
   }
   for (uint32_t id : kick_ids_) {
     const uint32_t i = index_of_id_[id];
-    predict_cells(i, 0, 0, CellGrid::kNone);
+    if (mix_)
+      predict_cells<true>(i, 0, 0, CellGrid::kNone);
+    else
+      predict_cells<false>(i, 0, 0, CellGrid::kNone);
     predict_crossing(i);
     schedule(i);
   }

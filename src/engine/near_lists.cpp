@@ -18,13 +18,15 @@ void Engine::choose_lists(double vmax2) {
   if (!(p_.list_skin > 0 && forcing_ && forcing_->global() && ht > 0 && ht < EventTree::kNever))
     return;
   const double vb = p_.list_headroom * std::sqrt(vmax2);
-  const double delta = 2.0 * vb * ht;                      // the reach of any pair at speeds <= vb
-  const double room = (grid_.width() - 1.0) * (1 - 1e-9);  // cells round off at 1e-16
+  const double delta = 2.0 * vb * ht;  // the reach of any pair at speeds <= vb
+  // Cells round off at 1e-16; they are at least sigma_max (1 without species) wide.
+  const double room = (grid_.width() - p_.mixture.max_diameter()) * (1 - 1e-9);
   if (!(delta <= room)) return;
   listed_ = true;
   list_vb2_ = std::max(vb * vb, vmax2);  // the fastest particle within it, round-off aside
   const double reach = 1.0 + delta * (1 + 1e-9) + 1e-12;  // no pair at exactly the bound lost
   list_gap_ = reach * reach - 1.0;
+  list_pad_ = delta * (1 + 1e-9) + 1e-12;  // the species path's: |dr| < sigma_ij + pad
 }
 
 // The rows from the layers' pairs (rebuild(), after the offers), in the offers' two phases:
@@ -41,9 +43,13 @@ void Engine::build_lists(uint32_t chunks) {
 
 // predict_cells for an interval run on near-pair lists: the partners are i's list, in its
 // order. Positions are not wrapped during such an interval (there are no crossings), so the
-// periodic image of each partner is the nearest one: list partners are < 2 sigma apart.
+// periodic image of each partner is the nearest one: list partners are less than a cell
+// (>= sigma_max + delta) apart, and the box is at least 3 cells wide.
+template <bool kMix>
 void Engine::predict_list(uint32_t i, uint32_t skip) {
   const Particle* __restrict part = part_.data();
+  [[maybe_unused]] const double* __restrict sigma2 =
+      kMix ? pt_.sigma2.data() + species_[i] * pt_.k : nullptr;
   const Particle a = part[i];
   Event& e = ev_[i];
   double best = EventTree::kNever;
@@ -60,7 +66,11 @@ void Engine::predict_list(uint32_t i, uint32_t skip) {
       const double d = b.r[k] - a.r[k];
       shift[k] = d > half ? -l : (d < -half ? l : 0.0);
     }
-    const double tc = detail::pair_time(a, b, shift, t, best < h ? best : h);
+    double tc;
+    if constexpr (kMix)
+      tc = detail::pair_time(a, b, shift, t, best < h ? best : h, sigma2[species_[j]]);
+    else
+      tc = detail::pair_time(a, b, shift, t, best < h ? best : h);
     if (tc < best) {
       best = tc;
       partner = j;
@@ -100,6 +110,7 @@ void Engine::move_to_cell(uint32_t k, uint32_t cell) {
 // A collision made a particle faster than the lists allow: from now on they might miss a
 // pair. Synchronise at t, put the cells right and re-predict everyone (lists or cells again,
 // as rebuild() decides for the rest of the interval). Rare: the bound has list_headroom.
+template <bool kMix>
 void Engine::relist(double t, uint32_t i, uint32_t j) {
   for (Particle& a : part_) advance(a, t);
   refresh_cells();
@@ -107,8 +118,13 @@ void Engine::relist(double t, uint32_t i, uint32_t j) {
   rebuild();
   // As after any collision, the pair that just separated is not offered to itself again (at
   // e = 0 it is left touching, and pair_time could give it a second contact now).
-  predict_apart(i, j);
-  predict_apart(j, i);
+  predict_apart<kMix>(i, j);
+  predict_apart<kMix>(j, i);
 }
+
+template void Engine::predict_list<false>(uint32_t, uint32_t);
+template void Engine::predict_list<true>(uint32_t, uint32_t);
+template void Engine::relist<false>(double, uint32_t, uint32_t);
+template void Engine::relist<true>(double, uint32_t, uint32_t);
 
 }  // namespace grangas

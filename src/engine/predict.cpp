@@ -53,8 +53,14 @@ void Engine::init_offsets() {
 // 9 cells that became neighbours by crossing along `axis`; the old candidate is kept if
 // earlier (its partner's validity is checked when it comes due). `skip` is never a partner.
 // Cells are scanned in a fixed order and the first of equal times wins, as in every path.
+// kMix: each candidate's contact distance from the pair table (its species byte, off the
+// particle's line); else sigma = 1.
+template <bool kMix>
 void Engine::predict_cells(uint32_t i, int axis, int dir, uint32_t skip) {
   const Particle* __restrict part = part_.data();
+  [[maybe_unused]] const uint8_t* __restrict species = species_.data();
+  [[maybe_unused]] const double* __restrict sigma2 =
+      kMix ? pt_.sigma2.data() + species_[i] * pt_.k : nullptr;
   const Particle a = part[i];
   Event& e = ev_[i];
   double best = dir == 0 ? EventTree::kNever : e.t_coll;
@@ -65,7 +71,11 @@ void Engine::predict_cells(uint32_t i, int axis, int dir, uint32_t skip) {
     for (; j != CellGrid::kNone; j = part[j].next) {
       if (j == i || j == skip) continue;
       // Only a time before the best so far matters: prune against it, not just the horizon.
-      const double tc = detail::pair_time(a, part[j], shift, t, best < h ? best : h);
+      double tc;
+      if constexpr (kMix)
+        tc = detail::pair_time(a, part[j], shift, t, best < h ? best : h, sigma2[species[j]]);
+      else
+        tc = detail::pair_time(a, part[j], shift, t, best < h ? best : h);
       if (tc < best) {
         best = tc;
         partner = j;
@@ -100,6 +110,9 @@ void Engine::predict_cells(uint32_t i, int axis, int dir, uint32_t skip) {
     e.t_coll = EventTree::kNever;
   }
 }
+
+template void Engine::predict_cells<false>(uint32_t, int, int, uint32_t);
+template void Engine::predict_cells<true>(uint32_t, int, int, uint32_t);
 
 // Branch-free over the signs of v (unpredictable); the result is that of testing the axes in
 // order 0, 1, 2 and keeping the first strictly earliest wall. A wall farther than the particle

@@ -50,6 +50,10 @@ void Engine::reorder() {
   src.resize(n_);
   for (uint32_t k = 0; k < n_; ++k) src[k] = index_of_id_[uint32_t(key[k])];
   std::vector<uint64_t>().swap(key);
+  if (mix_) {  // the species bytes follow their particles (a copy: one byte each)
+    const std::vector<uint8_t> old(species_.begin(), species_.end());
+    for (uint32_t k = 0; k < n_; ++k) species_[k] = old[src[k]];
+  }
   for (uint32_t k = 0; k < n_; ++k) {
     if (src[k] == CellGrid::kNone || src[k] == k) continue;
     const Particle tmp = part_[k];
@@ -107,7 +111,9 @@ double Engine::flatten_layers(uint32_t z0, uint32_t z1, std::vector<uint32_t>& o
 // dx = -1, 0, 1. The three cells of a row are one contiguous range of the flattened order
 // (split only at the x faces of the box, where rows wrap). Touches the events of layers cz
 // and cz + 1 only.
-template <bool kVector, bool kList>
+// kMix: contact at sigma_ij from each pair's species (scalar: the pair table; vector: the
+// batch copy's radii, (r_i + r_j)^2, the same bits as the table's entry).
+template <bool kVector, bool kList, bool kMix>
 [[gnu::always_inline]] inline void Engine::offer_layer(uint32_t cz) {
   const double t = t_now_, h = horizon_;
   const uint32_t m = grid_.per_side();
@@ -117,9 +123,16 @@ template <bool kVector, bool kList>
   const uint32_t* __restrict start = cell_start_.data();
 
   // i against j, shifted by `shift`; pair_time gives kNever or a time before the horizon.
+  [[maybe_unused]] const uint8_t* __restrict species = species_.data();
+  [[maybe_unused]] const double* __restrict sigma2 = pt_.sigma2.data();
+  [[maybe_unused]] const uint32_t nk = pt_.k;
   auto offer = [&](uint32_t i, uint32_t j, const Vec3& shift, double& best, uint32_t& partner)
       __attribute__((always_inline)) {
-    const double tc = detail::pair_time(part[i], part[j], shift, t, h);
+    double tc;
+    if constexpr (kMix)
+      tc = detail::pair_time(part[i], part[j], shift, t, h, sigma2[species[i] * nk + species[j]]);
+    else
+      tc = detail::pair_time(part[i], part[j], shift, t, h);
     if (__builtin_expect(tc < EventTree::kNever, 0)) {
       if (earlier(tc, j, best, partner)) {
         best = tc;
@@ -142,6 +155,7 @@ template <bool kVector, bool kList>
   // candidates are the scalar loop's bit for bit.
   const BatchCopy::Arrays c = batch_.arrays();
   const double ht = h - t, near_gap = list_gap_;
+  [[maybe_unused]] const double pad = list_pad_;
   auto offer_range = [&](uint32_t a, uint32_t i, double& best, uint32_t& partner, uint32_t b0,
                          uint32_t b1, const Vec3& shift) __attribute__((always_inline)) {
     if constexpr (kVector) {
@@ -153,7 +167,15 @@ template <bool kVector, bool kList>
         v4d xb, yb, zb;
         load4(xb, c.x + b), load4(yb, c.y + b), load4(zb, c.z + b);
         const v4d dx = (xb + shift.x) - ax, dy = (yb + shift.y) - ay, dz = (zb + shift.z) - az;
-        const v4d gap = ((dx * dx + dy * dy) + dz * dz) - 1.0;
+        const v4d r2 = (dx * dx + dy * dy) + dz * dz;
+        v4d gap, sab;  // sab: sigma_ab per lane (species path)
+        if constexpr (kMix) {
+          load4(sab, c.rad + b);
+          sab = sab + c.rad[a];
+          gap = r2 - sab * sab;
+        } else {
+          gap = r2 - 1.0;
+        }
         const v4l valid = lane < (long long)(b1 - b);
         // The approach test: pair_time's prune, from the velocities.
         auto passing = [&](const v4l& among) __attribute__((always_inline)) {
@@ -168,7 +190,13 @@ template <bool kVector, bool kList>
           // before the horizon (1 + delta > 1 + 2 v_max (h - t) by the headroom), so the
           // approach test is made for them only: the pairs it drops, pair_time would give
           // kNever. Most steps have none.
-          const v4l near = (gap < near_gap) & valid;
+          v4l near;
+          if constexpr (kMix) {
+            const v4d reach = sab + pad;
+            near = (r2 < reach * reach) & valid;
+          } else {
+            near = (gap < near_gap) & valid;
+          }
           if ((near[0] | near[1] | near[2] | near[3]) != 0) {
             for (int l = 0; l < 4; ++l)
               if (near[l]) near_.add(cz, i, order[b + l]);
@@ -190,7 +218,12 @@ template <bool kVector, bool kList>
         if constexpr (kList) {  // the vector kernels' gap, with the same operations
           const double dx = (c.x[b] + shift.x) - c.x[a], dy = (c.y[b] + shift.y) - c.y[a],
                        dz = (c.z[b] + shift.z) - c.z[a];
-          if (!(((dx * dx + dy * dy) + dz * dz) - 1.0 < near_gap)) continue;
+          if constexpr (kMix) {
+            const double reach = (c.rad[b] + c.rad[a]) + pad;
+            if (!((dx * dx + dy * dy) + dz * dz < reach * reach)) continue;
+          } else {
+            if (!(((dx * dx + dy * dy) + dz * dz) - 1.0 < near_gap)) continue;
+          }
           near_.add(cz, i, order[b]);
         }
         offer(i, order[b], shift, best, partner);
@@ -251,43 +284,52 @@ template <bool kVector, bool kList>
 }
 
 // The three instances of offer_layer, chosen once per engine (select_kernels()): the vector
-// one compiled for AVX2 and for the x86-64 baseline (SSE2), and the plain scalar loop.
-// ([1]: also making the near-pair lists).
+// one compiled for AVX2 and for the x86-64 baseline (SSE2), and the plain scalar loop
+// ([1]: also making the near-pair lists), each for the monodisperse and the species path.
+template <bool kMix>
 __attribute__((target("avx2"))) void Engine::offer_layer_avx2(uint32_t cz) {
-  offer_layer<true, false>(cz);
+  offer_layer<true, false, kMix>(cz);
 }
+template <bool kMix>
 __attribute__((target("avx2"))) void Engine::offer_layer_avx2_list(uint32_t cz) {
-  offer_layer<true, true>(cz);
+  offer_layer<true, true, kMix>(cz);
 }
+template <bool kMix>
 void Engine::offer_layer_sse2(uint32_t cz) {
-  offer_layer<true, false>(cz);
+  offer_layer<true, false, kMix>(cz);
 }
+template <bool kMix>
 void Engine::offer_layer_sse2_list(uint32_t cz) {
-  offer_layer<true, true>(cz);
+  offer_layer<true, true, kMix>(cz);
 }
+template <bool kMix>
 void Engine::offer_layer_scalar(uint32_t cz) {
-  offer_layer<false, false>(cz);
+  offer_layer<false, false, kMix>(cz);
 }
+template <bool kMix>
 void Engine::offer_layer_scalar_list(uint32_t cz) {
-  offer_layer<false, true>(cz);
+  offer_layer<false, true, kMix>(cz);
 }
 
 void Engine::select_kernels() {
   using K = void (Engine::*)(uint32_t);
-  const K k[3][2] = {{&Engine::offer_layer_scalar, &Engine::offer_layer_scalar_list},
-                     {&Engine::offer_layer_sse2, &Engine::offer_layer_sse2_list},
-                     {&Engine::offer_layer_avx2, &Engine::offer_layer_avx2_list}};
+  const K k[2][3][2] = {
+      {{&Engine::offer_layer_scalar<false>, &Engine::offer_layer_scalar_list<false>},
+       {&Engine::offer_layer_sse2<false>, &Engine::offer_layer_sse2_list<false>},
+       {&Engine::offer_layer_avx2<false>, &Engine::offer_layer_avx2_list<false>}},
+      {{&Engine::offer_layer_scalar<true>, &Engine::offer_layer_scalar_list<true>},
+       {&Engine::offer_layer_sse2<true>, &Engine::offer_layer_sse2_list<true>},
+       {&Engine::offer_layer_avx2<true>, &Engine::offer_layer_avx2_list<true>}}};
   const int pick = p_.simd == EngineParams::Simd::Scalar                                        ? 0
                    : p_.simd == EngineParams::Simd::Baseline || !__builtin_cpu_supports("avx2") ? 1
                                                                                                 : 2;
-  offer_layer_[0] = k[pick][0];
-  offer_layer_[1] = k[pick][1];
+  offer_layer_[0] = k[mix_][pick][0];
+  offer_layer_[1] = k[mix_][pick][1];
+  kernel_ = pick;
 }
 
 const char* Engine::kernel_name() const {
-  return offer_layer_[0] == &Engine::offer_layer_scalar ? "scalar"
-         : offer_layer_[0] == &Engine::offer_layer_sse2 ? "sse2"
-                                                        : "avx2";
+  return kernel_ == 0 ? "scalar" : kernel_ == 1 ? "sse2" : "avx2";
 }
 
 // f(z) for every z-layer on the batch's chunks of >= 2 layers: first all but each chunk's
@@ -330,7 +372,7 @@ void Engine::rebuild() {
   choose_lists(*std::max_element(chunk_vmax2.begin(), chunk_vmax2.end()));
   kick_slots_.resize(n_);
   cell_start_[cells] = n_;
-  batch_.resize(n_);
+  batch_.resize(n_, mix_);
   pool_->run(chunks, [&](unsigned c) {
     const uint32_t base = count[c];
     if (c > 0) {
@@ -344,6 +386,7 @@ void Engine::rebuild() {
       const uint32_t i = kick_slots_[k];
       const Particle& a = part_[i];
       batch_.set(k, a.r + (t_now_ - a.t) * a.v, a.v, a.cell);
+      if (mix_) batch_.set_radius(k, pt_.radius[species_[i]]);
       if (listed_) {
         Event& e = ev_[i];
         e.t_cross = EventTree::kNever;

@@ -8,9 +8,23 @@ namespace grangas::testing {
 ReferenceEngine::ReferenceEngine(double box, double restitution, double guard_speed,
                                  std::vector<Vec3> pos, std::vector<Vec3> vel,
                                  std::optional<WhiteNoiseParams> forcing, double tc_time)
-    : l_(box), e_(restitution), guard_(guard_speed), tc_(tc_time), r_(std::move(pos)),
+    : l_(box),
+      e_(restitution),
+      guard_(guard_speed),
+      tc_(tc_time),
+      r_(std::move(pos)),
       v_(std::move(vel)) {
   if (forcing) noise_.emplace(*forcing, uint32_t(r_.size()));
+}
+
+void ReferenceEngine::set_species(const Mixture& mx, std::vector<uint8_t> species) {
+  mx_ = mx;
+  species_ = std::move(species);
+}
+
+double ReferenceEngine::sigma(int i, int j) const {
+  if (mx_.empty()) return 1.0;
+  return 0.5 * (mx_.species[species_[i]].diameter + mx_.species[species_[j]].diameter);
 }
 
 Vec3 ReferenceEngine::separation(int i, int j) const {
@@ -19,12 +33,13 @@ Vec3 ReferenceEngine::separation(int i, int j) const {
   return d;
 }
 
-// Smallest positive root of |d + u t| = 1 (textbook form). A pair overlapping by round-off
+// Smallest positive root of |d + u t| = sigma_ij (textbook form). A pair overlapping by round-off
 // (c <= 0) collides now only if its path would deepen the overlap by more than it already
 // is, b^2 / uu > -c; otherwise it grazes apart (the fast engine's rule, engine/pair_time.hpp).
 double ReferenceEngine::collision_time(int i, int j) const {
   const Vec3 d = separation(i, j), u = v_[j] - v_[i];
-  const double b = dot(d, u), uu = dot(u, u), c = dot(d, d) - 1.0;
+  const double s = sigma(i, j);
+  const double b = dot(d, u), uu = dot(u, u), c = dot(d, d) - s * s;
   if (b >= 0) return std::numeric_limits<double>::infinity();
   if (c <= 0) return b * b > -c * uu ? 0.0 : std::numeric_limits<double>::infinity();
   const double disc = b * b - uu * c;
@@ -44,13 +59,20 @@ void ReferenceEngine::collide(int i, int j) {
   const Vec3 d = separation(i, j);
   const Vec3 n = (1.0 / norm(d)) * d;
   const double g = dot(v_[i] - v_[j], n);
-  double e = g < guard_ ? 1.0 : e_;
+  const size_t k = mx_.species.size();
+  const double e_pair =
+      mx_.restitution.empty() ? e_ : mx_.restitution[species_[i] * k + species_[j]];
+  double e = g < guard_ ? 1.0 : e_pair;
   // TC model: elastic if either sphere collided less than tc ago (memory kept across calls).
   if (g >= guard_ && tc_ > 0 && (t_ - last_[i] < tc_ || t_ - last_[j] < tc_)) e = 1.0;
   if (tc_ > 0) last_[i] = last_[j] = t_;
+  // Masses m_i, m_j: the normal impulse (1 + e) g m_i m_j / (m_i + m_j) on each.
+  const double mi = mx_.empty() ? 1.0 : mx_.species[species_[i]].mass;
+  const double mj = mx_.empty() ? 1.0 : mx_.species[species_[j]].mass;
   if (g > 0) {
-    v_[i] -= (0.5 * (1 + e) * g) * n;
-    v_[j] += (0.5 * (1 + e) * g) * n;
+    const double impulse = (1 + e) * g * mi * mj / (mi + mj);
+    v_[i] -= (impulse / mi) * n;
+    v_[j] += (impulse / mj) * n;
   }
   log_.push_back({t_, uint32_t(i), uint32_t(j)});
 }
@@ -67,7 +89,10 @@ void ReferenceEngine::kick() {
   } else {
     noise_->select_few(step_, ids);
   }
-  for (uint32_t k = 0; k < ids.size(); ++k) v_[ids[k]] += noise_->kick_for_slot(step_, k);
+  for (uint32_t k = 0; k < ids.size(); ++k) {
+    const double m = mx_.empty() ? 1.0 : mx_.species[species_[ids[k]]].mass;
+    v_[ids[k]] += (1.0 / m) * noise_->kick_for_slot(step_, k);  // equal momenta +-xi
+  }
   ++step_;
 }
 
@@ -86,8 +111,8 @@ void ReferenceEngine::advance_to(double t_end) {
         const double tc = collision_time(i, j);
         if (tc < best) best = tc, bi = i, bj = j;
       }
-    const double t_kick = noise_ ? double(step_ + 1) * noise_->interval()
-                                 : std::numeric_limits<double>::infinity();
+    const double t_kick =
+        noise_ ? double(step_ + 1) * noise_->interval() : std::numeric_limits<double>::infinity();
     const double t_next = std::min(t_ + best, t_kick);
     if (!(t_next < t_end)) break;
     if (t_kick <= t_ + best) {

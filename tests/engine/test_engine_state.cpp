@@ -229,7 +229,8 @@ TEST(EngineState, DamagedStateIsRefusedNotACrash) {
 // A version-2 state (written before the near-pair lists: no list parameters, no list flag)
 // resumes on its own cells without lists, whatever the parameters say, bit for bit; and
 // the version-3 state it saves again keeps those cells (it once said "cell grid of other
-// parameters"). Made here from a list-free version-3 state by cutting those fields out.
+// parameters"). Made here from a list-free version-4 state by cutting those fields (and the
+// species count) out.
 TEST(EngineState, Version2StateResumesWithoutLists) {
   StateCase c{.interval = 0.004};
   EngineParams old_p = params(c);
@@ -240,19 +241,45 @@ TEST(EngineState, Version2StateResumesWithoutLists) {
   a.advance_to(1.0);
   Engine b(old_p, pos, vel);
   ASSERT_FALSE(b.advance_to(1.0, [n = 0]() mutable { return ++n == 40; }));
-  const std::string v3 = b.save_state();
-  // u32 magic, version, N, M | f64 skin, headroom | 8 f64, 3 u64, u32 | in-segment | listed
-  std::string v2 = v3.substr(0, 4) + std::string("\x02\0\0\0", 4) + v3.substr(8, 8) +
-                   v3.substr(32, 96) + v3.substr(132);
-  ASSERT_EQ(v3.substr(4, 4), std::string("\x03\0\0\0", 4));
+  const std::string v4 = b.save_state();
+  // u32 magic, version, N, M | f64 skin, headroom | u32 K | 8 f64, 3 u64, u32 | in-segment |
+  // listed
+  std::string v2 = v4.substr(0, 4) + std::string("\x02\0\0\0", 4) + v4.substr(8, 8) +
+                   v4.substr(36, 96) + v4.substr(136);
+  ASSERT_EQ(v4.substr(4, 4), std::string("\x04\0\0\0", 4));
+  ASSERT_EQ(v4.substr(32, 4), std::string("\0\0\0\0", 4));  // K = 0
   const EngineParams new_p = params(c);  // the default skin: cells of another width
   ASSERT_GT(new_p.list_skin, 0);
   Engine r(new_p, v2);
   EXPECT_FALSE(r.advance_to(1.0, [n = 0]() mutable { return ++n == 30; }));
-  Engine r3(new_p, r.save_state());  // the version-3 state of a version-2 run
+  Engine r3(new_p, r.save_state());  // the version-4 state of a version-2 run
   EXPECT_TRUE(r3.advance_to(1.0));
   EXPECT_EQ(r3.save_state(), a.save_state());
   EXPECT_GT(r3.stats().cell_crossings, 0u);  // on cells, as the run that wrote it
+}
+
+// A version-3 state (written before species: no species count) of a monodisperse run saved
+// mid-interval resumes bit for bit. Made from the version-4 state by cutting out K = 0.
+TEST(EngineState, Version3StateResumes) {
+  StateCase c{.interval = 0.01};
+  EngineParams p = params(c);
+  p.list_skin = 0;  // on cells (a listed state would also hold the lists' pad)
+  const auto pos = lattice_positions(c.n, p.box_length);
+  const auto vel = maxwellian_velocities(c.n, 1.0, 3);
+  Engine a(p, pos, vel);
+  a.advance_to(1.0);
+  Engine b(p, pos, vel);
+  ASSERT_FALSE(b.advance_to(1.0, [n = 0]() mutable { return ++n == 40; }));
+  const std::string v4 = b.save_state();
+  ASSERT_EQ(v4.substr(128, 8), std::string("\x01\0\0\0\0\0\0\0", 8)) << "listed";
+  const std::string v3 =
+      v4.substr(0, 4) + std::string("\x03\0\0\0", 4) + v4.substr(8, 24) + v4.substr(36);
+  Engine r(p, v3);
+  EXPECT_TRUE(r.advance_to(1.0));
+  EXPECT_EQ(r.save_state(), a.save_state());
+  EngineParams mixed = p;  // a state before species is monodisperse
+  mixed.mixture.species = {{1, 1}, {1, 2}};
+  EXPECT_THROW(Engine(mixed, v3), std::invalid_argument);
 }
 
 // The same for a state saved mid-interval on near-pair lists (after collisions: the lists
@@ -267,8 +294,9 @@ TEST(EngineState, DamagedListedStateIsRefusedNotACrash) {
   ASSERT_FALSE(e.advance_to(1.5, [n = 0]() mutable { return ++n == 3; }));
   ASSERT_GT(e.stats().collisions, 100u);
   const std::string good = e.save_state();
-  // u32 magic, version, N, M | f64 skin, headroom | 8 f64, 3 u64, u32 | in-segment | listed
-  ASSERT_EQ(good.substr(124, 8), std::string("\x01\0\0\0\x01\0\0\0", 8)) << "not listed";
+  // u32 magic, version, N, M | f64 skin, headroom | u32 K | 8 f64, 3 u64, u32 | in-segment |
+  // listed
+  ASSERT_EQ(good.substr(128, 8), std::string("\x01\0\0\0\x01\0\0\0", 8)) << "not listed";
   std::mt19937_64 rng(10);
   int refused = 0;
   for (int trial = 0; trial < 400; ++trial) {

@@ -21,6 +21,8 @@ struct Case {
   // interval must run on them (no crossings); kRelists = headroom 1, so that collisions
   // that make the fastest particle faster re-make the lists mid-interval (counted).
   int lists = 0;
+  // A mixture (species id % K of each sphere), or the monodisperse gas.
+  const Mixture* mixture = nullptr;
 };
 // kMixed: headroom 1 and kicks every 0.06, so that some intervals run on lists, some are
 // re-made mid-interval, and some go on cells (with crossings) after that.
@@ -60,12 +62,27 @@ void compare_logs(const Case& c, double box, const Engine& fast,
 // really split the batch re-prediction) and with each pair kernel (vector: AVX2 where the
 // CPU has it, the SSE2 baseline; scalar), against one reference run.
 void compare(const Case& c, int calls = 4) {
-  const double box = std::cbrt(c.n * M_PI / 6 / c.nu);
-  auto pos = lattice_positions(c.n, box);
-  auto vel = maxwellian_velocities(c.n, 1.0, 11);
+  // nu = sum_s N_s pi sigma_s^3 / (6 L^3); the lattice spaced for the largest sphere.
+  std::vector<uint8_t> species;
+  std::vector<double> mass(c.n, 1.0);
+  double volume = c.n * M_PI / 6;
+  if (c.mixture) {
+    volume = 0;
+    for (uint32_t k = 0; k < c.n; ++k) {
+      species.push_back(uint8_t(k % c.mixture->size()));
+      const SpeciesParams& sp = c.mixture->species[species.back()];
+      mass[k] = sp.mass;
+      volume += M_PI / 6 * sp.diameter * sp.diameter * sp.diameter;
+    }
+  }
+  const double box = std::cbrt(volume / c.nu);
+  auto pos = lattice_positions(c.n, box, c.mixture ? c.mixture->max_diameter() : 1.0);
+  auto vel =
+      c.mixture ? maxwellian_velocities(c.n, 1.0, 11, mass) : maxwellian_velocities(c.n, 1.0, 11);
   std::optional<WhiteNoiseParams> forcing;
   if (c.kicked) forcing = WhiteNoiseParams{0.5, c.kick_interval, uint32_t(c.kicked), 5};
   testing::ReferenceEngine ref(box, c.e, 1e-9, pos, vel, forcing, c.tc);
+  if (c.mixture) ref.set_species(*c.mixture, species);
   // One call: the reference has no boundaries, so the fast engine's calls must not matter
   // (the TC memory holds absolute times and outlives advance_to()).
   ref.advance_to(c.t_end);
@@ -85,7 +102,8 @@ void compare(const Case& c, int calls = 4) {
       p.simd = simd;
       p.tc_time = c.tc;
       if (c.lists == kRelists || c.lists == kMixed) p.list_headroom = 1.0;
-      Engine fast(p, pos, vel);
+      if (c.mixture) p.mixture = *c.mixture;
+      Engine fast(p, pos, vel, 0, 0, species);
       ASSERT_EQ(fast.threads(), threads);
       std::vector<CollisionRecord> log;
       fast.set_collision_log(&log);
@@ -172,6 +190,35 @@ TEST(ReferenceEngine, TcModelSameEvents) {
 // outlived the calls, this failed at the first contact a boundary cut.
 TEST(ReferenceEngine, TcMemoryOutlivesAdvanceToCalls) {
   compare({128, 0.214, 0.1, 1.2, 128, 0.002}, 64);
+}
+
+// Mixtures: contact at (sigma_i + sigma_j) / 2, the reduced-mass rule with a pair restitution
+// table, kicks of +-xi in momentum, on cells, on near-pair lists and re-made lists, with few
+// kicks; every kernel (the vector kernels read each candidate's radius) and thread count.
+const Mixture kTwo{{{1.0, 1.0}, {1.7, 4.0}}, {0.9, 0.7, 0.7, 0.5}};
+const Mixture kThree{{{0.8, 0.5}, {1.3, 2.0}, {2.0, 10.0}},
+                     {0.8, 0.6, 0.9, 0.6, 0.4, 1.0, 0.9, 1.0, 0.7}};
+TEST(ReferenceEngine, MixtureOnCellsSameEvents) {
+  compare({.n = 128, .nu = 0.2, .e = 0.5, .t_end = 3.5, .kicked = 0, .mixture = &kTwo});
+  compare({.n = 150, .nu = 0.15, .e = 0.5, .t_end = 5.0, .kicked = 0, .mixture = &kThree});
+}
+TEST(ReferenceEngine, MixtureOnNearListsSameEvents) {
+  Case c = listed(128, 0.2, 0.5, 3.0, 0.01, kOnLists);
+  c.mixture = &kTwo;
+  compare(c);
+  c = listed(150, 0.15, 0.5, 4.0, 0.01, kOnLists);
+  c.mixture = &kThree;
+  compare(c);
+}
+TEST(ReferenceEngine, MixtureListsRemadeAndFewKicksSameEvents) {
+  Case c = listed(128, 0.2, 0.9, 4.0, 0.01, kRelists);
+  c.mixture = &kTwo;
+  compare(c);
+  c = listed(128, 0.2, 0.9, 3.0, 0.08, 0);  // some intervals on lists, some on cells
+  c.mixture = &kTwo;
+  compare(c);
+  compare({.n = 100, .nu = 0.15, .e = 0.3, .t_end = 3.5, .kicked = 6, .mixture = &kThree});
+  compare({.n = 128, .nu = 0.2, .e = 0.5, .t_end = 2.5, .kicked = 128, .mixture = &kTwo});
 }
 
 }  // namespace
