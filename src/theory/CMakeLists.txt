@@ -6,6 +6,8 @@ add_library(grangas_theory
   report.cpp
   sonine_a3.cpp
   hcs.cpp
+  mixture.cpp
+  mixture_report.cpp
 )
 target_link_libraries(grangas_theory
   PUBLIC grangas_core nlohmann_json::nlohmann_json
