@@ -166,6 +166,35 @@ TEST_F(Cli, TheoryJsonHasTheKeyNumbers) {
   EXPECT_NE(text.out.find("a2_hs"), std::string::npos);
 }
 
+// A mixture (docs/mixtures.md): the temperature ratios of tests/theory's hand-checked case
+// (equal sizes, mass ratio 4, e = 0.8, nu = 0.1); the heated F round trip through -F.
+TEST_F(Cli, TheoryMixtureGivesTheTemperatureRatios) {
+  const Result r = run({"theory", "-e", "0.8", "-n", "0.1", "--species", "1:1:0.5", "--species",
+                        "1:4:0.5", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["cooling"]["temperature_ratio"][1].get<double>(), 1.1457258212373282, 1e-9);
+  EXPECT_NEAR(j["heated"]["temperature_ratio"][0].get<double>(), 1.0332923287424725, 1e-9);
+  std::ostringstream f;
+  f.precision(17);
+  f << j["heated"]["noise_strength"].get<double>();
+  const Result back = run({"theory", "-e", "0.8", "-n", "0.1", "--species", "1:1:0.5", "--species",
+                           "1:4:0.5", "-F", f.str(), "--json"});
+  ASSERT_EQ(back.code, 0) << back.err;
+  EXPECT_NEAR(nlohmann::json::parse(back.out)["temperature"].get<double>(), 1.0, 1e-12);
+  const Result text = run({"theory", "-e", "0.8", "-n", "0.1", "--species", "1:1:0.5", "--species",
+                           "1:4:0.5", "--pair", "0:1:0.9"});
+  EXPECT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("T_s/T cooling"), std::string::npos);
+  expect_one_line_error(run({"theory", "-e", "0.8", "-n", "0.1", "--species", "1:4"}), "--species");
+  expect_one_line_error(
+      run({"theory", "-e", "0.8", "-n", "0.1", "--species", "1:1:0.5", "--species", "1:4:0.6"}),
+      "fractions");
+  expect_one_line_error(
+      run({"theory", "-e", "0.8", "-n", "0.1", "--species", "1:1:1", "--pair", "0:3:0.5"}),
+      "--pair");
+}
+
 TEST_F(Cli, TheoryBadInputExitsTwo) {
   expect_one_line_error(run({"theory", "-e", "1.5", "-n", "0.1"}), "restitution");
   expect_one_line_error(run({"theory", "-e", "0.5"}), "--volume-fraction");
