@@ -5,7 +5,7 @@
 // checkpoint must encode back to the same bytes, and the meaning checks
 // (run/checkpoint_checks.hpp) must accept or refuse it with InputError, never crash.
 //
-// Structured mutations (issue 13): a decoded checkpoint that passes the meaning checks is
+// Structured mutations: a decoded checkpoint that passes the meaning checks is
 // changed in one way that makes no sense — data-set count far beyond the config, a NaN or
 // infinite coordinate, a particle outside the box, two spheres on top of each other, one
 // particle too many, time before the start — re-encoded with a valid checksum, decoded again,

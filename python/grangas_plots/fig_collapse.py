@@ -3,7 +3,7 @@ from results.h5 /collapse (docs/collapse.md), one step curve per MD run of the e
 
 A dilute-gas collision has g_n ~ sqrt(T); near inelastic collapse (small e, high density)
 recollision chains add about one collision per decade of g_n down to the round-off, which is
-what makes the total collision frequency ill-defined there (issue 12). The lowest bin (g_n <
+what makes the total collision frequency ill-defined there (docs/collapse.md). The lowest bin (g_n <
 1e-13 sqrt(T), lower edge 0) cannot be drawn on a log axis and is left out."""
 import numpy as np
 
@@ -17,8 +17,8 @@ GROUP = "collapse/approach_speed"
 def fig110_approach_speed(rec, sel):
     runs = [r for r in sel.e_sweep(sel.primary) if r.has(f"{GROUP}/mean")]
     if not runs:
-        raise CannotDraw("no run with an approach-speed histogram (results.h5 /collapse; MD "
-                         "runs written since issue 12)")
+        raise CannotDraw("no run with an approach-speed histogram (results.h5 /collapse, "
+                         "written by MD runs)")
     _, ax = rec.figure()
     for k, r in enumerate(runs):
         lo = r.array("collapse/speed_lo")

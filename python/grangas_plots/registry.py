@@ -48,7 +48,7 @@ FIGURES = [
     FigureSpec(15, "contact_vs_density",
                "pre/post correlations at r = 1.053 and at contact against density",
                fig_correlation_short.fig15_contact_vs_density),
-    # Not the paper's: the collision counts near collapse (docs/collapse.md, issue 12).
+    # Not the paper's: the collision counts near collapse (docs/collapse.md).
     FigureSpec(110, "approach_speed", "collisions per decade of the normal approach speed",
                fig_collapse.fig110_approach_speed),
 ]

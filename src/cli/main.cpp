@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
   // between phases (the engine's batch scratch, released before the correlation pass) leaves
   // the process. glibc's default threshold moves up to the size of large blocks once they are
   // freed, and blocks below it come from the heap: with it, bench_run's peak at N = 477,500
-  // was 438-458 B/particle; with this, 378 (docs/performance.md, session 8).
+  // was 438-458 B/particle; with this, 378 (docs/performance.md).
   mallopt(M_MMAP_THRESHOLD, 1 << 20);
 #endif
   CLI::App app{

@@ -1,6 +1,6 @@
 // io/error_text.hpp — how an error line quotes what the user gave (a config value, a key, a path,
 // a command-line argument, a line of an input file): on one line and at most kMaxQuoted
-// characters, so a 10 kB value gives a readable one-line error (issue 13: "one line, as promised").
+// characters, so a 10 kB value gives a readable one-line error (one line, as the CLI promises).
 #pragma once
 #include <cstddef>
 #include <string>

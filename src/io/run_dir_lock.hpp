@@ -1,5 +1,5 @@
 // io/run_dir_lock.hpp — an exclusive lock on a run directory, and the cleaning of stale
-// temporaries when one is opened (issue 13).
+// temporaries when one is opened.
 //
 // Every command that writes a run directory (run, resume, analyze, dsmc, sweep points, the
 // replicas of an mpirun sweep) holds RunDirLock on it: flock(LOCK_EX) on DIR/.grangas.lock,

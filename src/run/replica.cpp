@@ -110,7 +110,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   const double units = 1.0 + st.data_sets;
   // Inside an interval the engine wakes up every `wake` seconds of wall time (its predicate
   // is read every few thousand events and never changes the trajectory); then a stop is
-  // honoured, a due checkpoint written, progress reported, wherever the run is (issue 13).
+  // honoured, a due checkpoint written, progress reported, wherever the run is.
   const double wake = std::min({0.5, job.config.output.checkpoint_seconds,
                                 std::max(0.05, job.config.output.progress_seconds)});
   Clock::time_point last_wake = Clock::now();

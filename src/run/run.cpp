@@ -176,7 +176,7 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
   if (all_done && !failed)
     bar.finish();
   else
-    bar.interrupt(failed ? "failed" : "interrupted");  // never "done" (issue 13)
+    bar.interrupt(failed ? "failed" : "interrupted");  // never "done"
   for (const std::exception_ptr& e : errors)
     if (e) std::rethrow_exception(e);
   return states;

@@ -1,4 +1,4 @@
-// Checkpoints checked for meaning after the checksum (issue 13 item 5): a checkpoint with a
+// Checkpoints checked for meaning after the checksum: a checkpoint with a
 // valid checksum but a data-set count of 100,000 (config: 2), a NaN position, a position
 // outside the box, two overlapping spheres, a particle too many, an infinite velocity, a time
 // before the start, or an engine state that is not that of its particles, is refused, and the

@@ -1,4 +1,4 @@
-// A full disk (issue 13 items 1 and 6): a run whose directory is on an 80 kB tmpfs ends with
+// A full disk: a run whose directory is on an 80 kB tmpfs ends with
 // one line "no space left on DEVICE while writing FILE", exit 1 (no HDF5 error stack, no
 // SIGSEGV at exit), its checkpoint intact; copied to a roomy disk, `run --resume` completes
 // with the uninterrupted run's summary. Also: analyze on a truncated trajectory.h5 is one

@@ -1,4 +1,4 @@
-// Locked run directories and stale temporaries (issue 13 items 4 and 6): while a process holds
+// Locked run directories and stale temporaries: while a process holds
 // DIR/.grangas.lock, run, run --resume, dsmc and analyze into DIR are refused with one line
 // naming the holder's PID, exit 2; a lock left by a SIGKILLed run does not block its resume;
 // `.NAME.tmp-*` files left by a killed atomic write are removed when the directory is opened.

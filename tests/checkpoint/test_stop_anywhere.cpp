@@ -1,4 +1,4 @@
-// A stop honoured at any moment (issue 13 item 2): on a run whose data-set intervals last
+// A stop honoured at any moment: on a run whose data-set intervals last
 // seconds, a SIGTERM mid-interval ends the run within about a second, exit 143, with a
 // checkpoint of that very moment (a data set or an equilibration stage under way); the
 // resumed run gives the uninterrupted run's summary and results.h5 datasets bit for bit; the
@@ -96,7 +96,7 @@ TEST_F(StopAnywhere, UnreachableDataSetIntervalIsRefused) {
   EXPECT_FALSE(fs::exists(out / "config.toml"));
 }
 
-// A kick interval too small to simulate is refused up front with its range (issue 13 item 3),
+// A kick interval too small to simulate is refused up front with its range,
 // instead of a false collapse after minutes.
 TEST_F(StopAnywhere, TinyKickIntervalIsRefusedWithItsRange) {
   std::ofstream(cfg_, std::ios::app) << "[forcing]\nkick_interval = 1e-12\n";

@@ -316,7 +316,7 @@ TEST(EngineState, DamagedListedStateIsRefusedNotACrash) {
   EXPECT_GT(refused, 150);
 }
 
-// A million kick events within the collapse window are no collapse (issue 13 item 3): only
+// A million kick events within the collapse window are no collapse: only
 // collisions count. 2^20 kick events every 1e-6 span 1.05 time units < the window of 1.5 (the
 // old detector, counting every event, threw here), while 2^20 collisions, at about
 // N/2 * omega_E ~ 500 per unit time here, span ~2000 units.
