@@ -16,6 +16,7 @@ PKGS=(
   python3-gsd python3-ase python3-pytest python3-nbclient python3-nbformat python3-ipykernel
   python3-h5netcdf  # xarray's default engine for results.h5 (tests/python/test_xarray.py)
   chromium  # headless browser of tests/figures/test_report_chromium.py (report.html renders)
+  python3-sphinx doxygen  # the API reference, built with warnings as errors (ctest docs.api)
 )
 missing=()
 for p in "${PKGS[@]}"; do

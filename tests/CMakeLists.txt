@@ -33,7 +33,7 @@ function(grangas_add_test NAME)
 endfunction()
 
 foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python validation
-             scripts)
+             docs scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -36,7 +36,7 @@ class Run:
 
     @property
     def source(self):
-        """For the output of ``analyze``: the run directory it measured (a Path); else None."""
+        """The run directory an ``analyze`` output measured (a Path); None for a run."""
         try:
             return Path(json.loads((self.path / "summary.json").read_text())["analysis"]["source"])
         except (OSError, ValueError, KeyError, TypeError):

@@ -52,3 +52,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/grangasConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/grangasConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/GrangasFFTW.cmake
         DESTINATION ${GRANGAS_CMAKE_DIR})
+
+# The C++ API reference documents exactly these headers: Doxygen's configuration is generated
+# here from the list above, and the ctest `docs.api` (tests/docs) runs it with warnings as errors.
+list(TRANSFORM GRANGAS_PUBLIC_HEADERS PREPEND ${PROJECT_SOURCE_DIR}/src/ OUTPUT_VARIABLE api_paths)
+list(JOIN api_paths " " GRANGAS_DOXYGEN_INPUT)
+configure_file(${PROJECT_SOURCE_DIR}/docs/api/Doxyfile.in ${PROJECT_BINARY_DIR}/docs/api/Doxyfile
+               @ONLY)

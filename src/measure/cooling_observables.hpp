@@ -18,7 +18,7 @@ struct CoolingObservables {
   // instability of the HCS makes shear grow relative to T.
   double shear_temperature = 0, longitudinal_temperature = 0;
   double density_mode = 0;      // S(k_min) = <|rho(k)|^2> / N over the 3 axes (1 for an ideal gas)
-  double density_contrast = 0;  // max over coarse cells of n_cell / <n_cell>
+  double density_contrast = 0;  // max over coarse cells of n_cell / ⟨n_cell⟩
   int coarse_cells = 0;         // cells per side of the coarse grid (mean occupancy >= 20)
 };
 

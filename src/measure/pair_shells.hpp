@@ -27,7 +27,7 @@ struct PairShellSums {
 };
 
 // Sums over the first `n_shells` shells (all must lie below L/2: minimum image). `vel` are the
-// peculiar velocities v - <v>. Cell list with cells >= r_cut/2 and a +-2 stencil when the box
+// peculiar velocities v - ⟨v⟩. Cell list with cells >= r_cut/2 and a +-2 stencil when the box
 // holds >= 5 cells a side, else all pairs. Work is split over `threads` std::threads.
 PairShellSums exact_pair_sums(const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
                               double box_length, const Shells& shells, int n_shells, int threads);

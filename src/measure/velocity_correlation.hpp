@@ -30,7 +30,7 @@ class CorrelationPass {
   CorrelationPass(const MeasureParams& cfg, double box_length);
   ~CorrelationPass();
 
-  // vel: peculiar velocities v - <v>; temperature: T of the data set (Eq. 6).
+  // vel: peculiar velocities v - ⟨v⟩; temperature: T of the data set (Eq. 6).
   CorrelationCurves compute(const std::vector<Vec3>& pos, const std::vector<Vec3>& vel,
                             double temperature);
 

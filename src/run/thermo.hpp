@@ -30,7 +30,7 @@ struct Thermo {
 inline constexpr double kFastSpeed = 1e-3;
 inline constexpr int kFastSpeedBin = kSpeedBinOffset - 3;  // first bin at or above kFastSpeed
 
-// Eq. 6: T = <|v - <v>|^2> / 3.
+// Eq. 6: T = ⟨|v - ⟨v⟩|^2⟩ / 3.
 inline double temperature_of(const std::vector<Vec3>& vel) {
   Vec3 m{0, 0, 0};
   for (const Vec3& v : vel) m += v;

@@ -15,8 +15,8 @@
 // Normalisation (Brilliantov & Poschel): c = v / sqrt(2T), phi(c) = pi^{-3/2} exp(-c^2),
 //   mu_p = - int dc1 dc2 int_{g.s > 0} ds K(g, s) phi(c1) phi(c2) w(c1) w(c2) [c1'^p - c1^p],
 // g = c1 - c2, w = 1 + a2 S_2 + a3 S_3, c1' = c1 - (1 + e)/2 (g.s) s. Hard spheres: K = g.s, so
-// mu2 = sqrt(2 pi)(1 - e^2)(1 + 3 a2/16 + ...). Pseudo-Maxwell: K = <g>_MB (g.s)/|g| with
-// <g>_MB = 4/sqrt(2 pi), the same mean collision frequency as hard spheres with a Maxwellian.
+// mu2 = sqrt(2 pi)(1 - e^2)(1 + 3 a2/16 + ...). Pseudo-Maxwell: K = ⟨g⟩_MB (g.s)/|g| with
+// ⟨g⟩_MB = 4/sqrt(2 pi), the same mean collision frequency as hard spheres with a Maxwellian.
 // The steady-state conditions follow from d<v^p>/dt with the Fokker-Planck term F nabla_v^2:
 // noise adds p(p+1) F <v^{p-2}>, collisions -K' (2T)^{p/2} mu_p; see docs/theory.md.
 #pragma once
