@@ -46,8 +46,8 @@ def blocking(x):
 
 
 def mode_energies(positions, velocities, box_length, n):
-    """(longitudinal, transverse per component) |j_k|^2 / (N T) of the momentum-density mode
-    j_k = sum_i (v_i - <v>) exp(-i k.r_i), k = 2 pi n / L (n three integers, not all 0), over
-    the equipartition level N T: each is 1 on average for uncorrelated velocities. The free-
-    cooling protocol's shear and longitudinal temperatures are these modes along the axes."""
+    """(longitudinal, transverse per component) ``|j_k|^2 / (N T)`` of the momentum-density
+    mode ``j_k = sum_i (v_i - <v>) exp(-i k.r_i)``, k = 2 pi n / L (n three integers, not all
+    0), over the equipartition level N T: each is 1 on average for uncorrelated velocities. The
+    free-cooling protocol's shear and longitudinal temperatures are these modes along the axes."""
     return _m.mode_energies(positions, velocities, float(box_length), tuple(int(x) for x in n))
