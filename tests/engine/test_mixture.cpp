@@ -2,7 +2,8 @@
 // (cells, near-pair lists, few kicks); momentum is conserved to round-off and the kinetic
 // energy's books balance with unequal masses; no pair ever overlaps at unequal diameters; an
 // interrupted mixture resumes from its state bit for bit, and a state of other species is
-// refused; the mixture Maxwellian has one temperature and no momentum.
+// refused; the mixture Maxwellian has one temperature and no momentum; an elastic mixture of
+// unequal masses relaxes to equal temperatures.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "engine/engine.hpp"
 #include "engine/initial_state.hpp"
+#include "measure/blocking.hpp"
 
 namespace grangas {
 namespace {
@@ -192,6 +194,48 @@ TEST(Mixture, MaxwellianHasOneTemperature) {
   EXPECT_LT(norm(p), 1e-10);
   EXPECT_NEAR(total / (3 * n), 1.5, 1e-12);
   for (double s : sum) EXPECT_NEAR(s / (3 * n / 2) / 1.5, 1.0, 4 * std::sqrt(2.0 / (3 * n / 2)));
+}
+
+// The exact limit e = 1: whatever the masses (1 and 10) and sizes, elastic collisions relax
+// the species to one temperature. Started with the heavy species 4x hotter, after relaxing
+// the ratio T_heavy / T_light sampled at 400 instants has a mean within 3 standard errors of
+// 1 (blocking analysis: the samples are correlated; 3 se: a 0.3 % chance to fail by noise for
+// a correct engine, and a fixed seed). A collision rule that ignored the masses would
+// equalise the speeds instead: ratio 10.
+TEST(Mixture, ElasticMixtureReachesEquipartition) {
+  const Mixture mx{{{1.0, 1.0}, {1.4, 10.0}}, {}};
+  MixSetup s = make(mx, 500, 0.15, 1.0, Drive::None, 0);
+  Vec3 p{0, 0, 0};
+  double total = 0;
+  for (uint32_t k = 0; k < 500; ++k) {
+    if (s.species[k] == 1) s.vel[k] *= 2.0;
+    p += mx.species[s.species[k]].mass * s.vel[k];
+    total += mx.species[s.species[k]].mass;
+  }
+  for (Vec3& v : s.vel) v -= (1.0 / total) * p;
+  Engine eng(s.p, s.pos, s.vel, 0, 0, s.species);
+  auto ratio = [&] {
+    double sum[2] = {0, 0};
+    uint32_t count[2] = {0, 0};
+    const Snapshot snap = eng.snapshot();
+    for (uint32_t k = 0; k < snap.id.size(); ++k) {
+      const uint32_t sp = eng.species_of(snap.id[k]);
+      sum[sp] += mx.species[sp].mass * norm2(snap.vel[k]);
+      ++count[sp];
+    }
+    return (sum[1] / count[1]) / (sum[0] / count[0]);
+  };
+  EXPECT_GT(ratio(), 3.0);  // the start: 4x hotter
+  eng.advance_to(30.0);
+  std::vector<double> r;
+  for (int k = 1; k <= 400; ++k) {
+    eng.advance_to(30.0 + 0.5 * k);
+    r.push_back(ratio());
+  }
+  const measure::Blocking b = measure::blocking(r);
+  EXPECT_NEAR(b.mean, 1.0, 3 * b.se) << "se " << b.se;
+  EXPECT_LT(b.se, 0.05);  // the check has teeth
+  EXPECT_GT(eng.stats().collisions, 50000u);
 }
 
 TEST(Mixture, BadMixturesAreRefused) {
