@@ -32,6 +32,13 @@ function(grangas_add_test NAME)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${f})
 endfunction()
 
+# A full disk without root for the full-disk tests (tests/util/full_disk_shim.cpp, LD_PRELOAD):
+# never sanitized, since it is preloaded into programs that may not be.
+add_library(grangas_full_disk MODULE util/full_disk_shim.cpp)
+target_link_libraries(grangas_full_disk PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(grangas_full_disk PRIVATE -fno-sanitize=all)
+target_link_options(grangas_full_disk PRIVATE -fno-sanitize=all)
+
 foreach(part core theory engine measure io run cli dsmc figures sweep checkpoint h5md install python validation
              docs scripts)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

@@ -17,4 +17,10 @@ struct CollapseError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The disk is full (ENOSPC, EDQUOT): exit code 1 like any I/O failure, but nothing was damaged
+// and the same command succeeds once there is room (a sweep keeps such a point pending).
+struct NoSpaceError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace grangas

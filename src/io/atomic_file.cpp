@@ -11,12 +11,20 @@
 #include <string>
 #include <system_error>
 
+#include "core/errors.hpp"
+
 namespace grangas {
 
 namespace {
 
+constexpr std::string_view kTempMarker = ".grangas-tmp-";
+
+bool hex16(std::string_view s) {
+  return s.size() == 16 && s.find_first_not_of("0123456789abcdef") == std::string_view::npos;
+}
+
 [[noreturn]] void fail(int err, const std::filesystem::path& path, std::string_view step) {
-  if (err == ENOSPC || err == EDQUOT) throw std::runtime_error(no_space_message(path));
+  if (err == ENOSPC || err == EDQUOT) throw NoSpaceError(no_space_message(path));
   throw std::system_error(err, std::generic_category(),
                           fmt::format("cannot write '{}' ({})", path.string(), step));
 }
@@ -31,7 +39,7 @@ class TempFile final : public AtomicFileOut {
     // applies the umask itself (mkstemp would force 0600).
     for (int attempt = 0; attempt < 100 && fd_ < 0; ++attempt) {
       const uint64_t tag = (static_cast<uint64_t>(rd()) << 32) ^ rd();
-      path_ = dir / fmt::format(".{}.tmp-{:016x}", target.filename().string(), tag);
+      path_ = dir / fmt::format(".{}{}{:016x}", target.filename().string(), kTempMarker, tag);
       fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
       if (fd_ < 0 && errno != EEXIST) fail(errno, target_, "create temporary file");
     }
@@ -67,11 +75,6 @@ class TempFile final : public AtomicFileOut {
     fd_ = -1;
     // close() can report a delayed write error (e.g. on NFS); the data is then not safe.
     if (::close(fd) != 0) fail(errno, target_, "close");
-  }
-  // For writers that reopen the file by name (HDF5): close it now, fsync it by name later.
-  void close_for_writer() {
-    if (::close(fd_) != 0) fail(errno, target_, "close");
-    fd_ = -1;
   }
   const std::filesystem::path& path() const { return path_; }
   void rename_over_target() {
@@ -112,17 +115,6 @@ void write_file_atomic_stream(const std::filesystem::path& path,
   sync_directory(path);
 }
 
-void write_file_atomic_with(const std::filesystem::path& path,
-                            const std::function<void(const std::filesystem::path&)>& write) {
-  if (path.filename().empty()) fail(EISDIR, path, "path names no file");
-  TempFile tmp(path);
-  tmp.close_for_writer();
-  write(tmp.path());
-  fsync_path(tmp.path(), false);
-  tmp.rename_over_target();
-  sync_directory(path);
-}
-
 void publish_file(const std::filesystem::path& tmp, const std::filesystem::path& path) {
   fsync_path(tmp, false);
   if (::rename(tmp.c_str(), path.c_str()) != 0) fail(errno, path, "rename");
@@ -130,12 +122,27 @@ void publish_file(const std::filesystem::path& tmp, const std::filesystem::path&
 }
 
 void fsync_path(const std::filesystem::path& p, bool directory) {
-  const int fd = ::open(p.c_str(), directory ? O_RDONLY | O_DIRECTORY : O_RDONLY);
+  const int fd = ::open(p.c_str(), (directory ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
   if (fd < 0) throw std::system_error(errno, std::generic_category(), "open " + p.string());
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
   if (rc != 0) throw std::system_error(err, std::generic_category(), "fsync " + p.string());
+}
+
+bool is_atomic_temporary(std::string_view name) {
+  if (name.size() < 2 || name[0] != '.') return false;
+  // Ours: .NAME.grangas-tmp-<16 hex>; and .NAME.tmp-<16 hex>, the naming of earlier versions.
+  for (std::string_view marker : {kTempMarker, std::string_view(".tmp-")}) {
+    const std::size_t at = name.rfind(marker);
+    if (at != std::string_view::npos && at > 1 && hex16(name.substr(at + marker.size())))
+      return true;
+  }
+  return false;
+}
+
+bool is_no_space_message(std::string_view line) {
+  return line.starts_with("no space left on ");
 }
 
 std::string no_space_message(const std::filesystem::path& file) {

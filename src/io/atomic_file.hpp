@@ -11,12 +11,13 @@
 
 namespace grangas {
 
-// Writes `bytes` to a temporary file in the directory of `path`, fsyncs it, renames
+// Writes `bytes` to a temporary file in the directory of `path` (`.NAME.grangas-tmp-<16 hex
+// digits>`, created with O_EXCL: never an existing file or a link), fsyncs it, renames
 // it over `path` and fsyncs the directory. The new file gets the usual
 // 0666 & ~umask permissions. On failure before the rename the temporary file is
 // removed, `path` is untouched, and std::system_error names `path` and the step
 // that failed. The directory must exist.
-// A full disk (ENOSPC, EDQUOT) is std::runtime_error(no_space_message(path)) instead.
+// A full disk (ENOSPC, EDQUOT) is NoSpaceError(no_space_message(path)) instead.
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
 // The open temporary file of write_file_atomic_stream.
@@ -36,13 +37,6 @@ class AtomicFileOut {
 void write_file_atomic_stream(const std::filesystem::path& path,
                               const std::function<void(AtomicFileOut& out)>& write);
 
-// The same for a writer that creates the file by name itself (HDF5): `write(tmp)` fills the
-// temporary file `tmp` (already created, empty, in the directory of `path`); it is then
-// fsynced and renamed over `path`, and the directory fsynced. If `write` throws, the temporary
-// is removed, `path` is untouched and the exception propagates.
-void write_file_atomic_with(const std::filesystem::path& path,
-                            const std::function<void(const std::filesystem::path& tmp)>& write);
-
 // For files written in place over a long time under a temporary name (trajectory .part files):
 // fsyncs `tmp`, renames it over `path` and fsyncs the directory. Throws std::system_error.
 void publish_file(const std::filesystem::path& tmp, const std::filesystem::path& path);
@@ -50,6 +44,11 @@ void publish_file(const std::filesystem::path& tmp, const std::filesystem::path&
 // "no space left on DEVICE while writing FILE", DEVICE the mount point holding `file`: the one
 // line a full disk ends a command with (exit 1; checkpoints are only ever replaced atomically).
 std::string no_space_message(const std::filesystem::path& file);
+// Whether `name` is a temporary file name of write_file_atomic (of this or an earlier version).
+bool is_atomic_temporary(std::string_view name);
+
+// Whether `line` is such a line (what an MPI rank or a sweep point reports as text).
+bool is_no_space_message(std::string_view line);
 
 // fsync a file (directory = false) or a directory, for writers that build a file under a
 // temporary name themselves (HDF5) and rename it; throws std::system_error naming `p`.

@@ -1,6 +1,6 @@
 // io/final_state.hpp — final.h5: the last state of a run as a one-frame H5MD file (the layout of
-// io/h5md.hpp), written atomically (.part, fsync, rename), so that any run can seed the next one
-// through system.initial = "DIR/final.h5".
+// io/h5md.hpp), built in memory and written atomically (temporary, fsync, rename), so that any run
+// can seed the next one through system.initial = "DIR/final.h5".
 #pragma once
 #include <cstdint>
 #include <filesystem>

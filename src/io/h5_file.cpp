@@ -1,11 +1,15 @@
 // io/h5_file.cpp — RAII HDF5 helpers (C API).
 #include "io/h5_file.hpp"
 
+#include <fcntl.h>
 #include <hdf5.h>
 #include <hdf5_hl.h>
+#include <sys/stat.h>
 
+#include <cerrno>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 
 namespace grangas::h5 {
@@ -50,7 +54,10 @@ std::string failure_message(const std::string& what) {
 }  // namespace
 
 void check(int64_t id_or_status, const std::string& what) {
-  if (id_or_status < 0) throw std::runtime_error(failure_message(what));
+  if (id_or_status >= 0) return;
+  const std::string line = failure_message(what);
+  if (line.rfind("no space left", 0) == 0) throw NoSpaceError(line);
+  throw std::runtime_error(line);
 }
 
 namespace {
@@ -105,23 +112,37 @@ void Handle::reset() {
   id_ = -1;
 }
 
+namespace {
+// A file access property list of the core driver without backing store: the file lives in
+// memory (grown 1 MiB at a time) and HDF5 writes nothing to disk.
+int64_t in_memory_access() {
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  check(fapl, "create a file access property list");
+  if (H5Pset_fapl_core(fapl, 1 << 20, 0) < 0) {
+    H5Pclose(fapl);
+    check(-1, "select the in-memory driver");
+  }
+  return fapl;
+}
+}  // namespace
+
 File::File(const std::string& path) : path_(path) {
   quiet();
-  file_ =
-      Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), Handle::Kind::File);
+  const PropList fapl(in_memory_access());
+  file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id), Handle::Kind::File);
   check(file_.get(), "create " + path);
 }
 
-void File::close() {
+std::string File::close_to_bytes() {
   groups_.clear();
+  if (file_.get() < 0) throw std::runtime_error("HDF5: file " + path_ + " is closed");
+  Handle file = std::move(file_);  // closed on the way out, whatever happens
+  return file_bytes(file.get(), path_);
+}
+
+void File::close() {
   if (file_.get() < 0) return;
-  const int64_t id = file_.release();  // closed below whatever happens: never twice
-  // The stack is read before H5Fclose, which would clear it; the file is closed either way.
-  const std::string failed =
-      H5Fflush(id, H5F_SCOPE_GLOBAL) < 0 ? failure_message("write " + path_) : std::string();
-  const herr_t closed = H5Fclose(id);
-  if (!failed.empty()) throw std::runtime_error(failed);
-  check(closed, "close " + path_);
+  write_file_atomic(path_, close_to_bytes());
 }
 
 int64_t File::group(const std::string& path) {

@@ -2,9 +2,15 @@
 // demand, double and int64 datasets (1D/2D/scalar), string / double / int attributes and
 // dimension scales (libhdf5_hl's H5DS, which h5py, xarray and HDFView read as coordinates), and
 // the raw-id helpers of the H5MD writer and reader (h5_ids.cpp). The one HDF5 layer of grangas:
-// results.h5, trajectory.h5 and sweep.h5 are all written through it. Every
+// results.h5, final.h5, trajectory.h5 and sweep.h5 are all written through it. Every
 // failure throws std::runtime_error naming the object, so the caller never sees an HDF5 error stack
-// half-done.
+// half-done; a full disk is core/errors.hpp's NoSpaceError.
+//
+// HDF5 (1.10) cannot close a file once writing its metadata has failed (its cache is left in a
+// state no later flush or close gets out of, and its shutdown at exit then crashes). So HDF5
+// never meets a full disk here: whole files are built in memory (the core driver) and written
+// by io/atomic_file; the one file HDF5 writes on disk, a trajectory being appended, reserves
+// the space of each frame first (reserve_space) and is refused before HDF5 touches it.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -44,13 +50,16 @@ class Handle {
   Kind kind_ = Kind::File;
 };
 
+// A file built in memory and written to `path` by close(), all or nothing.
 class File {
  public:
-  // Creates (truncates) `path`.
   explicit File(const std::string& path);
-  // Flushes and closes; the file is closed even if the flush throws (a file left open made
-  // HDF5's shutdown crash at exit). Further use throws.
+  // Closes the file and writes it to `path` through io/atomic_file (temporary, fsync,
+  // rename): `path` is either the old file or the complete new one. The HDF5 file is closed
+  // whatever happens. Further use throws.
   void close();
+  // Closes the file and returns its bytes instead of writing them.
+  std::string close_to_bytes();
 
   // "a/b/c": created with all parents if missing; "" or "/" is the root group.
   int64_t group(const std::string& path);
@@ -119,6 +128,21 @@ void create_extendable(int64_t loc, const std::string& name, int64_t type,
 // Grows dataset `ds` to row + 1 rows along dimension 0 and writes `data` (one row) at `row`.
 void append_row(int64_t ds, uint64_t row, int64_t mem_type, const void* data,
                 const std::string& what);
+
+// Opens the bytes of a whole HDF5 file (from File::close_to_bytes) in memory for writing: what
+// is written goes nowhere until file_bytes() takes it.
+Handle open_bytes(const std::string& bytes, const std::string& name);
+// The current bytes of a file opened by open_bytes (flushed first).
+std::string file_bytes(int64_t file, const std::string& name);
+
+// Makes sure `bytes` more than the file's present size are allocated on its disk for file
+// `file` (opened on disk for writing), so that HDF5's next writes cannot meet a full disk.
+// Throws NoSpaceError naming `path` if the disk cannot hold them; a file system that cannot
+// reserve (no fallocate) is let through.
+void reserve_space(int64_t file, uint64_t bytes, const std::string& path);
+
+// The HDF5 objects (files, groups, datasets, ...) open in this process: 0 between writes.
+int64_t open_objects();
 
 // Reading (loc: a file or group id; names relative to it).
 bool exists(int64_t loc, const std::string& path);  // every component of `path` exists

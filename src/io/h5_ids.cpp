@@ -1,10 +1,16 @@
 // io/h5_ids.cpp — the raw-id half of io/h5_file.hpp: attributes, extendable datasets and reads
 // for the H5MD writer and reader (C API, HDF5 1.10).
+#include <fcntl.h>
 #include <hdf5.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <stdexcept>
+#include <system_error>
 
+#include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "io/h5_file.hpp"
 
 namespace grangas::h5 {
@@ -93,6 +99,49 @@ void append_row(int64_t ds, uint64_t row, int64_t mem_type, const void* data,
          "select row of " + what);
   Handle mspace(H5Screate_simple(rank, count.data(), nullptr), Handle::Kind::Dataspace);
   ensure(H5Dwrite(ds, mem_type, mspace.get(), fspace.get(), H5P_DEFAULT, data), "write " + what);
+}
+
+Handle open_bytes(const std::string& bytes, const std::string& name) {
+  quiet();
+  const PropList fapl(H5Pcreate(H5P_FILE_ACCESS));
+  ensure(fapl.id, "create a file access property list");
+  ensure(H5Pset_fapl_core(fapl.id, 1 << 20, 0), "select the in-memory driver");
+  // HDF5 copies the image: `bytes` may go once the file is open.
+  ensure(H5Pset_file_image(fapl.id, const_cast<char*>(bytes.data()), bytes.size()),
+         "hand the image of " + name + " to HDF5");
+  Handle f(H5Fopen(name.c_str(), H5F_ACC_RDWR, fapl.id), Handle::Kind::File);
+  ensure(f.get(), "open the image of " + name);
+  return f;
+}
+
+std::string file_bytes(int64_t file, const std::string& name) {
+  ensure(H5Fflush(file, H5F_SCOPE_LOCAL), "write " + name);
+  const ssize_t n = H5Fget_file_image(file, nullptr, 0);
+  ensure(n, "take the image of " + name);
+  std::string bytes(static_cast<std::size_t>(n), '\0');
+  ensure(H5Fget_file_image(file, bytes.data(), bytes.size()), "take the image of " + name);
+  return bytes;
+}
+
+void reserve_space(int64_t file, uint64_t bytes, const std::string& path) {
+  int* fd = nullptr;  // the POSIX driver's handle is its descriptor
+  ensure(H5Fget_vfd_handle(file, H5P_DEFAULT, reinterpret_cast<void**>(&fd)),
+         "find the descriptor of " + path);
+  struct stat st {};
+  if (fd == nullptr || ::fstat(*fd, &st) != 0) return;
+  // From 0: HDF5 also writes into holes it left below the end (its metadata blocks).
+  int rc;
+  do {
+    rc = ::fallocate(*fd, FALLOC_FL_KEEP_SIZE, 0, off_t(uint64_t(st.st_size) + bytes));
+  } while (rc != 0 && errno == EINTR);
+  if (rc == 0) return;
+  if (errno == ENOSPC || errno == EDQUOT) throw NoSpaceError(no_space_message(path));
+  if (errno == EOPNOTSUPP || errno == ENOSYS || errno == EINVAL) return;  // cannot reserve
+  throw std::system_error(errno, std::generic_category(), "cannot reserve space in " + path);
+}
+
+int64_t open_objects() {
+  return H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL);
 }
 
 bool exists(int64_t loc, const std::string& path) {

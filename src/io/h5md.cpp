@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <hdf5.h>
 #include <pwd.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -53,9 +54,23 @@ std::string author_name() {
   return user && *user ? user : "unknown";
 }
 
-// The empty H5MD file: metadata, box, extendable elements, parameters.
-void create_skeleton(const std::filesystem::path& part, std::size_t n,
-                     const std::string& creator_version, const std::string& config_toml) {
+// Disk space reserved before each frame (h5::reserve_space): the frame's raw data and this
+// much for the metadata HDF5 writes with it (chunk index nodes, object headers: a few kB).
+constexpr uint64_t kMetadataReserve = 64 << 10;
+
+// Frees the blocks reserved past the end of `file` (best effort: they only cost disk space).
+void release_reserve(const std::filesystem::path& file) {
+  const int fd = ::open(file.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return;
+  struct stat st {};
+  if (::fstat(fd, &st) == 0)
+    (void)::fallocate(fd, FALLOC_FL_PUNCH_HOLE | FALLOC_FL_KEEP_SIZE, st.st_size, off_t(1) << 40);
+  ::close(fd);
+}
+
+// The bytes of the empty H5MD file: metadata, box, extendable elements, parameters.
+std::string create_skeleton(const std::filesystem::path& part, std::size_t n,
+                            const std::string& creator_version, const std::string& config_toml) {
   h5::File f(part.string());
   attr_ints(f.group("h5md"), "version", {1, 1});
   attr_strings(f.group("h5md/author"), "name", {author_name()});
@@ -95,7 +110,7 @@ void create_skeleton(const std::filesystem::path& part, std::size_t n,
   f.attr_string("parameters", "units",
                 "reduced: length sigma (particle diameter), mass m, velocity sqrt(T0/m), time "
                 "sigma sqrt(m/T0); step = data set index");
-  f.close();
+  return f.close_to_bytes();
 }
 
 }  // namespace
@@ -108,19 +123,30 @@ struct H5mdWriter::Impl {
   Handle ds[kNGrowing];       // kGrowing, in that order
   std::vector<uint32_t> ids;  // sorted, fixed by the first frame
   std::size_t frames = 0;
-  bool broken = false;  // an append failed half-way: close() must not publish the file
+  bool broken = false;     // an append failed half-way: close() must not publish the file
+  bool in_memory = false;  // built in memory, written whole by close() (no .part)
+  std::string image;       // in memory: the skeleton until open() takes it
 
   void close_handles() {
     for (Handle& h : ds) h.reset();
-    if (file.get() >= 0) H5Fflush(file.get(), H5F_SCOPE_GLOBAL);
+    const bool on_disk = file.get() >= 0 && !in_memory;
+    if (on_disk) H5Fflush(file.get(), H5F_SCOPE_GLOBAL);
     file.reset();
+    if (on_disk) release_reserve(part);
   }
 
-  // Opens the .part for appending and cuts every growing dataset to `keep` frames.
+  // Opens the .part (or the image in memory) for appending and cuts every growing dataset to
+  // `keep` frames.
   void open(std::size_t keep) {
     h5::quiet();
-    file = Handle(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), Handle::Kind::File);
-    ensure(file.get(), "open " + part.string() + " for appending");
+    if (in_memory) {
+      file = open_bytes(image, path.string());
+      image.clear();
+    } else {
+      file = Handle(H5Fopen(part.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), Handle::Kind::File);
+      ensure(file.get(), "open " + part.string() + " for appending");
+      reserve_space(file.get(), kMetadataReserve, part.string());  // for the cuts below
+    }
     for (int k = 0; k < kNGrowing; ++k) {
       const std::string name = all(kGrowing[k]);
       ds[k] = Handle(H5Dopen2(file.get(), name.c_str(), H5P_DEFAULT), Handle::Kind::Dataset);
@@ -171,8 +197,19 @@ H5mdWriter::H5mdWriter(const std::filesystem::path& path, double box_length,
                        std::size_t n_particles, std::string creator_version,
                        const std::string& config_toml)
     : impl_(make_impl(path, box_length, n_particles)) {
-  create_skeleton(impl_->part, n_particles, creator_version, config_toml);
+  write_file_atomic(impl_->part,
+                    create_skeleton(impl_->part, n_particles, creator_version, config_toml));
   impl_->open(0);
+}
+
+H5mdWriter H5mdWriter::in_memory(const std::filesystem::path& path, double box_length,
+                                 std::size_t n_particles, std::string creator_version,
+                                 const std::string& config_toml) {
+  std::unique_ptr<Impl> m = make_impl(path, box_length, n_particles);
+  m->in_memory = true;
+  m->image = create_skeleton(path, n_particles, creator_version, config_toml);
+  m->open(0);
+  return H5mdWriter(std::move(m));
 }
 
 H5mdWriter H5mdWriter::resume(const std::filesystem::path& path, double box_length,
@@ -244,6 +281,11 @@ void H5mdWriter::append(const Snapshot& snap, int64_t step) {
   const void* rows[kNGrowing] = {&step, &snap.time, edges, p.data(), v.data(), engine_order.data()};
   const int64_t types[kNGrowing] = {H5T_NATIVE_INT64,  H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE,
                                     H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, H5T_NATIVE_UINT32};
+  // The frame's space first: a full disk is refused here, before HDF5 writes anything.
+  if (!m.in_memory)
+    reserve_space(m.file.get(),
+                  kMetadataReserve + m.n * (6 * sizeof(double) + 2 * sizeof(uint32_t)),
+                  m.part.string());
   m.broken = true;
   if (m.frames == 0) {
     write_fixed_i64(m.file.get(), all("id"), std::vector<int64_t>(sorted.begin(), sorted.end()));
@@ -270,6 +312,12 @@ const std::filesystem::path& H5mdWriter::part_path() const {
 void H5mdWriter::close() {
   Impl& m = *impl_;
   if (m.file.get() < 0) return;
+  if (m.in_memory && !m.broken) {
+    const std::string bytes = file_bytes(m.file.get(), m.path.string());
+    m.close_handles();
+    write_file_atomic(m.path, bytes);
+    return;
+  }
   m.close_handles();
   if (m.broken)
     throw std::runtime_error("H5MD: a frame failed to write; the trajectory is kept as " +

@@ -20,7 +20,9 @@
 // Nothing is damaged on failure: the writer writes `<path>.part` (flushed after every frame, so a
 // crashed run leaves a readable .part with the frames so far) and only close() moves it to
 // `path` (fsync, rename, fsync of the directory). A writer destroyed without close() leaves the
-// .part and never touches `path`. One writer per thread at most: append from one thread
+// .part and never touches `path`. The disk space of each frame is reserved before HDF5 writes it
+// (h5::reserve_space), so a full disk is refused with one line and the .part keeps every frame
+// before it. One writer per thread at most: append from one thread
 // (several writers in several threads rely on HDF5's thread-safe build, which Debian ships).
 #pragma once
 #include <cstdint>
@@ -45,6 +47,11 @@ class H5mdWriter {
   // exists, or the file is unreadable, holds fewer frames, or has another N or box.
   // With keep_frames = 0 (a checkpoint before the first data set) nothing is lost by starting
   // over: a missing or damaged .part is created anew, as the constructor does.
+  // A file written at once (final.h5): built in memory, and close() writes `path` through
+  // io/atomic_file (no .part; a full disk leaves `path` as it was).
+  static H5mdWriter in_memory(const std::filesystem::path& path, double box_length,
+                              std::size_t n_particles, std::string creator_version,
+                              const std::string& config_toml = "");
   static H5mdWriter resume(const std::filesystem::path& path, double box_length,
                            std::size_t n_particles, std::size_t keep_frames,
                            std::string creator_version = "", const std::string& config_toml = "");

@@ -133,11 +133,9 @@ void write_contents(h5::File& f, const measure::ResultSet& rs, const std::string
 
 void write_results_h5(const std::string& path, const measure::ResultSet& results,
                       const std::string& config_toml, const nlohmann::json& extra) {
-  write_file_atomic_with(path, [&](const std::filesystem::path& tmp) {
-    h5::File f(tmp.string());
-    write_contents(f, results, config_toml, extra);
-    f.close();
-  });
+  h5::File f(path);  // in memory; close() writes it atomically
+  write_contents(f, results, config_toml, extra);
+  f.close();
 }
 
 }  // namespace grangas

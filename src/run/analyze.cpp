@@ -59,8 +59,13 @@ std::vector<fs::path> trajectories(const fs::path& dir, const Config& config) {
   const auto r = uint32_t(config.run.replicas);
   for (uint32_t k = 0; k < r; ++k) {
     const fs::path traj = replica_dir(dir, k, r) / "trajectory.h5";
-    if (!fs::exists(traj)) {
-      const bool part = fs::exists(fs::path(traj) += ".part");
+    std::error_code ec;  // a looping link, say: bad input naming the file, not a failure
+    const bool there = fs::exists(traj, ec);
+    if (ec)
+      throw InputError(
+          fmt::format("trajectory '{}' cannot be read: {}", traj.string(), ec.message()));
+    if (!there) {
+      const bool part = fs::exists(fs::path(traj) += ".part", ec);
       throw InputError(fmt::format(
           "'{}' holds no {} (run with output.snapshots = true{})", dir.string(),
           fs::relative(traj, dir).string(),

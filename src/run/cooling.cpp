@@ -65,9 +65,7 @@ int run_cooling(const Config& config, const RunOptions& options) {
   const fs::path dir = options.out_dir;
   const RunPlan plan = make_plan(config);
   const auto r = uint32_t(config.run.replicas);
-  std::vector<std::unique_ptr<RunDirLock>> replica_locks;
-  for (uint32_t k = 0; r > 1 && k < r; ++k)
-    replica_locks.push_back(std::make_unique<RunDirLock>(replica_dir(dir, k, r)));
+  // The caller (run/run.cpp) holds the run directory's lock, which covers its replicas'.
   // Everything that can refuse the run happens before the first byte is written.
   std::vector<std::string> warnings;
   std::vector<std::optional<LoadedCheckpoint>> resume(r);

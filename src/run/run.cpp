@@ -12,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -187,14 +188,13 @@ int run_dir(const Config& config, const RunOptions& options) {
   // The one validation of run, --dry-run and sweeps (run/plan_checks.hpp), before any file.
   const RunPlan plan =
       validate_run(config, run_check_options(config, options.threads, options.engine_threads));
-  // One process per run directory (and per replica directory, which mpirun ranks lock alone).
+  // One process per run directory. Its replicas' directories are this process's too (mpirun
+  // ranks hold the run directory shared, so none is at work): no descriptor per replica.
   const auto r = uint32_t(config.run.replicas);
   RunDirLock lock(dir);
+  for (uint32_t k = 0; r > 1 && k < r; ++k) remove_stale_temporaries(replica_dir(dir, k, r));
   // Free cooling: its own replica loop and checkpoints (run/cooling.hpp).
   if (config.run.protocol == "cooling") return run_cooling(config, options);
-  std::vector<std::unique_ptr<RunDirLock>> replica_locks;
-  for (uint32_t k = 0; r > 1 && k < r; ++k)
-    replica_locks.push_back(std::make_unique<RunDirLock>(replica_dir(dir, k, r)));
   // Everything that can refuse the run happens before the first byte is written.
   std::vector<std::string> warnings;
   std::vector<std::optional<LoadedCheckpoint>> resume(uint32_t(config.run.replicas));
@@ -272,8 +272,12 @@ int extend_simulation(const RunOptions& options, const std::vector<std::string>&
 ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t replica,
                             bool quiet) {
   const RunPlan plan = make_plan(config);
-  // mpirun ranks share the run directory: each locks the directory of its replica.
-  const RunDirLock lock(replica_dir(dir, replica, uint32_t(config.run.replicas)));
+  // mpirun ranks share the run directory (held shared, so that no `run --resume` enters): each
+  // locks the directory of its replica.
+  const auto r = uint32_t(config.run.replicas);
+  std::optional<RunDirLock> shared;
+  if (r > 1) shared.emplace(dir, RunDirLock::Mode::Shared);
+  const RunDirLock lock(replica_dir(dir, replica, r));
   prepare_run_dir(config, dir);
   std::vector<std::string> warnings;
   std::optional<LoadedCheckpoint> resume = load_replica(config, dir, replica, warnings);

@@ -4,7 +4,9 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <optional>
 
+#include "io/run_dir_lock.hpp"
 #include "run/stop.hpp"
 #include "run/summary.hpp"
 #include "sweep/mpi_schedule.hpp"
@@ -62,6 +64,8 @@ int run_sweep_mpi(const SweepSpec& spec, const SweepOptions& options) {
   install_stop_handlers();
   return guarded(t, [&] {
     std::vector<PointOutcome> rows;
+    std::optional<RunDirLock> lock;  // rank 0 holds the sweep directory for all ranks
+    if (t.rank() == 0) lock.emplace(options.out_dir);
     if (t.rank() == 0) rows = open_sweep_dir(spec, options.out_dir);
     // The MD points' replicas are shared out; DSMC points (one short solver run each, no
     // replicas) are left out of the schedule and run by rank 0 once it is done.

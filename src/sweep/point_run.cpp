@@ -52,6 +52,9 @@ PointOutcome record_failure(const fs::path& dir, int exit_code, const std::strin
   o.exit_code = exit_code;
   o.error = error;
   o.summary = {{"status", "failed"}, {"error", error}, {"exit_code", exit_code}};
+  // A full disk: the point keeps its checkpoints and writes no summary.json, so the next run
+  // of the sweep, with room, continues it.
+  if (is_no_space_message(error)) return o;
   try {
     std::error_code ec;
     if (fs::is_directory(dir, ec))

@@ -38,7 +38,8 @@ PointOutcome run_dsmc_point(const Config& config, const std::filesystem::path& d
 // The outcome after the point's summary.json was written with this exit code.
 PointOutcome outcome_of_summary(const nlohmann::json& summary, int exit_code);
 // Records a point that failed before it could write its own summary (dir/summary.json with
-// status "failed", the error and the exit code; best effort) and returns its outcome.
+// status "failed", the error and the exit code; best effort) and returns its outcome. A full
+// disk (io/atomic_file's no_space_message) writes nothing: the point is retried by a rerun.
 PointOutcome record_failure(const std::filesystem::path& dir, int exit_code,
                             const std::string& error);
 // Exit code for an exception escaping a point: 2 bad input, 3 collapse, 1 otherwise.

@@ -17,6 +17,7 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
+#include "io/run_dir_lock.hpp"
 #include "run/memory_estimate.hpp"
 #include "run/plan_checks.hpp"
 #include "run/stop.hpp"
@@ -113,6 +114,8 @@ std::string point_line(const std::string& name, const PointOutcome& o, size_t do
 int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   if (mpi_launched()) return run_sweep_mpi(spec, options);
   check_sweep_memory(spec, options.jobs);
+  // One sweep per directory: a second one would run the same points and record them failed.
+  const RunDirLock lock(options.out_dir);
   std::vector<PointOutcome> rows = open_sweep_dir(spec, options.out_dir);
   std::vector<size_t> todo;
   for (size_t p = 0; p < rows.size(); ++p)
@@ -159,7 +162,12 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       }
       rows[p] = o;
       ++done;
-      write_sweep_table(options.out_dir, spec, rows);
+      try {
+        write_sweep_table(options.out_dir, spec, rows);
+      } catch (const std::exception&) {
+        // A full disk: the points go on (each keeps its own state); the table is written
+        // again at the end, and that failure is the sweep's one line.
+      }
       if (!options.quiet) std::cerr << point_line(pt.name, rows[p], done, rows.size()) << '\n';
       report();
     }

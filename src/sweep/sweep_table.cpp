@@ -48,7 +48,7 @@ std::vector<std::string> columns(const std::vector<PointOutcome>& rows) {
   return {cols.begin(), cols.end()};
 }
 
-// Through io/h5_file, so every HDF5 failure is one std::runtime_error naming the object.
+// Through io/h5_file: built in memory, written atomically; every failure one line.
 void write_h5(const fs::path& path, const SweepSpec& spec, const std::vector<PointOutcome>& rows) {
   h5::File f(path.string());
   f.attr_string("", "format", "grangas-sweep");
@@ -113,7 +113,7 @@ std::string sweep_csv(const SweepSpec& spec, const std::vector<PointOutcome>& ro
 void write_sweep_table(const fs::path& dir, const SweepSpec& spec,
                        const std::vector<PointOutcome>& rows) {
   write_file_atomic(dir / "sweep.csv", sweep_csv(spec, rows));
-  write_file_atomic_with(dir / "sweep.h5", [&](const fs::path& tmp) { write_h5(tmp, spec, rows); });
+  write_h5(dir / "sweep.h5", spec, rows);
 }
 
 }  // namespace grangas

@@ -21,3 +21,13 @@ grangas_add_test(test_full_disk SOURCES test_full_disk.cpp LIBS grangas_run ${HD
 target_include_directories(test_full_disk PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(test_full_disk PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
 add_dependencies(test_full_disk grangas)
+# The writers on a full disk without root: the shim is preloaded into the grangas processes and
+# linked into the test itself (its definitions of write, pwrite, ... take precedence in-process).
+grangas_add_test(test_full_disk_writers
+                 SOURCES test_full_disk_writers.cpp ${PROJECT_SOURCE_DIR}/tests/util/full_disk_shim.cpp
+                 LIBS grangas_run ${HDF5_C_LIBRARIES} ${CMAKE_DL_LIBS})
+target_include_directories(test_full_disk_writers PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(test_full_disk_writers PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>"
+                           GRANGAS_FULL_DISK_SHIM="$<TARGET_FILE:grangas_full_disk>")
+target_link_options(test_full_disk_writers PRIVATE -rdynamic)
+add_dependencies(test_full_disk_writers grangas grangas_full_disk)

@@ -30,10 +30,14 @@ inline std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Starts `args` (argv[0] = the binary) with stdout/stderr to `log`; returns the pid.
-inline pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+using Env = std::vector<std::pair<std::string, std::string>>;
+
+// Starts `args` (argv[0] = the binary) with stdout/stderr to `log` and `env` added to its
+// environment; returns the pid.
+inline pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const Env& env = {}) {
   const pid_t pid = ::fork();
   if (pid == 0) {
+    for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
     FILE* f = std::fopen(log.c_str(), "a");
     if (f) {
       ::dup2(fileno(f), 1);
@@ -57,8 +61,8 @@ inline int wait_exit(pid_t pid) {
   return -1;
 }
 
-inline int run(const std::vector<std::string>& args, const fs::path& log) {
-  return wait_exit(spawn(args, log));
+inline int run(const std::vector<std::string>& args, const fs::path& log, const Env& env = {}) {
+  return wait_exit(spawn(args, log, env));
 }
 
 // Polls until `p` exists (true) or the process ended / the time ran out (false).

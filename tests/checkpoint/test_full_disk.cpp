@@ -1,8 +1,12 @@
-// A full disk: a run whose directory is on an 80 kB tmpfs ends with
+// A full disk on a real file system: a run whose directory is on an 80 kB tmpfs ends with
 // one line "no space left on DEVICE while writing FILE", exit 1 (no HDF5 error stack, no
 // SIGSEGV at exit), its checkpoint intact; copied to a roomy disk, `run --resume` completes
-// with the uninterrupted run's summary. Also: analyze on a truncated trajectory.h5 is one
-// line, exit 2. The tmpfs needs root (CI runs as root); elsewhere the test says why it skips.
+// with the uninterrupted run's summary. Runs with a trajectory on tmpfs of 24 sizes, from too
+// small for the first checkpoint to large enough for everything, each end in success or that
+// one line, never a signal (which writer meets the full disk depends on the size and the
+// wall-clock checkpoints; test_full_disk_writers.cpp meets each one deterministically).
+// Also: analyze on a truncated trajectory.h5 is one line, exit 2. The tmpfs needs root (CI
+// runs as root); elsewhere the test says why it skips.
 #include <gtest/gtest.h>
 #include <sys/mount.h>
 
@@ -90,6 +94,38 @@ TEST_F(FullDisk, OneLineExitOneCheckpointIntactResumeCompletes) {
   const std::string an = slurp(dir_ / "an.log");
   EXPECT_EQ(std::count(an.begin(), an.end(), '\n'), 1) << an;
   EXPECT_NE(an.find("trajectory"), std::string::npos) << an;
+}
+
+TEST_F(FullDisk, EveryDiskSizeIsSuccessOrOneLine) {
+  if (::geteuid() != 0) GTEST_SKIP() << "needs root to mount a tmpfs (CI runs as root)";
+  tiny_ = dir_ / "tiny";
+  fs::create_directories(tiny_);
+  int ok = 0, full = 0;
+  for (int kb = 60; kb <= 750; kb += 30) {
+    SCOPED_TRACE(kb);
+    if (::mount("tmpfs", tiny_.c_str(), "tmpfs", 0, ("size=" + std::to_string(kb) + "k").c_str()))
+      GTEST_SKIP() << "mount(2) of a tmpfs refused: " << std::strerror(errno);
+    mounted_ = true;
+    const fs::path log = dir_ / ("size" + std::to_string(kb) + ".log");
+    const int code = run({GRANGAS_EXE, "run", cfg_.string(), "--out", (tiny_ / "run").string(),
+                          "--quiet", "--set", "output.snapshots=true"},
+                         log);
+    const std::string err = slurp(log);
+    ::umount2(tiny_.c_str(), MNT_DETACH);
+    mounted_ = false;
+    if (code == 0) {
+      ++ok;
+      continue;
+    }
+    ++full;
+    EXPECT_EQ(code, 1) << err;
+    EXPECT_EQ(err.rfind("grangas: error: no space left on " + tiny_.string() + " while writing", 0),
+              0u)
+        << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  }
+  EXPECT_GT(ok, 0);  // the sizes reach both ends
+  EXPECT_GT(full, 0);
 }
 
 }  // namespace
