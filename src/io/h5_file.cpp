@@ -6,6 +6,7 @@
 #include <hdf5_hl.h>
 #include <sys/stat.h>
 
+#include <atomic>
 #include <cerrno>
 #include <stdexcept>
 
@@ -126,10 +127,16 @@ int64_t in_memory_access() {
 }
 }  // namespace
 
+std::string in_memory_name(const std::string& path) {
+  static std::atomic<uint64_t> count{0};
+  return path + " (in memory " + std::to_string(++count) + ")";
+}
+
 File::File(const std::string& path) : path_(path) {
   quiet();
   const PropList fapl(in_memory_access());
-  file_ = Handle(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id), Handle::Kind::File);
+  file_ = Handle(H5Fcreate(in_memory_name(path).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.id),
+                 Handle::Kind::File);
   check(file_.get(), "create " + path);
 }
 

@@ -129,6 +129,10 @@ void create_extendable(int64_t loc, const std::string& name, int64_t type,
 void append_row(int64_t ds, uint64_t row, int64_t mem_type, const void* data,
                 const std::string& what);
 
+// The name HDF5 knows an in-memory file for `path` by: unique, so that it never clashes with a
+// file of that path open on disk in this process (being read, or by h5py).
+std::string in_memory_name(const std::string& path);
+
 // Opens the bytes of a whole HDF5 file (from File::close_to_bytes) in memory for writing: what
 // is written goes nowhere until file_bytes() takes it.
 Handle open_bytes(const std::string& bytes, const std::string& name);

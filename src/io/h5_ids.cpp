@@ -109,7 +109,7 @@ Handle open_bytes(const std::string& bytes, const std::string& name) {
   // HDF5 copies the image: `bytes` may go once the file is open.
   ensure(H5Pset_file_image(fapl.id, const_cast<char*>(bytes.data()), bytes.size()),
          "hand the image of " + name + " to HDF5");
-  Handle f(H5Fopen(name.c_str(), H5F_ACC_RDWR, fapl.id), Handle::Kind::File);
+  Handle f(H5Fopen(in_memory_name(name).c_str(), H5F_ACC_RDWR, fapl.id), Handle::Kind::File);
   ensure(f.get(), "open the image of " + name);
   return f;
 }
