@@ -5,6 +5,8 @@
 //   heated/nu=21.4%   N = 477,500            collision times (Enskog), F from the Enskog
 //                                            balance F = (1 - e^2) w_E T / 6 at T = 1
 //   elastic/nu=21.4%  N = 477,500, e = 1, no forcing
+//   mixture/heated    N = 477,500, sigma 1 and 2, m 1 and 8, x = 0.5, nu = 21.4 %, e = 0.5
+//                     (docs/mixtures.md; L = 173.9), tau and F from theory/mixture at T = 1
 // with w_E = 4 n chi sqrt(pi T), chi = (1 - nu/2) / (1 - nu)^3. Each case equilibrates for
 // 2 mean collision times, then every iteration runs one "data set" of 10 mean collision
 // times. Each case names its threads (1, or all cores: engine.threads = 0). Counters:
@@ -38,6 +40,7 @@
 #include "engine/engine.hpp"
 #include "engine/huge_alloc.hpp"
 #include "engine/initial_state.hpp"
+#include "theory/mixture.hpp"
 
 namespace grangas {
 namespace {
@@ -48,6 +51,9 @@ struct Case {
   bool heated;
   unsigned threads;      // 0 = all cores
   double data_set = 10;  // mean collision times per iteration
+  // The two-species mixture of docs/mixtures.md: sigma 1 and 2, m 1 and 8, x = 0.5 (species
+  // k % 2), nu = sum n_s pi sigma_s^3 / 6; tau and F from theory/mixture at T = 1.
+  bool mixture = false;
 };
 
 // A field of /proc/self/status, in bytes (0 if unavailable).
@@ -77,27 +83,45 @@ std::string fmt_name(bool heated, uint32_t n, unsigned threads) {
 }
 
 void run_case(benchmark::State& state, Case c) {
-  const double box = std::cbrt(c.n * M_PI / 6.0 / c.nu);
+  const theory::MixtureState mx{{{1, 1, 0.5}, {2, 8, 0.5}}, {c.e, c.e, c.e, c.e}, c.nu};
+  const double sigma3 = c.mixture ? 4.5 : 1.0;  // <sigma^3>
+  const double box = std::cbrt(c.n * M_PI * sigma3 / 6.0 / c.nu);
   const double density = c.n / (box * box * box);
   const double chi = (1.0 - c.nu / 2.0) / std::pow(1.0 - c.nu, 3);
-  const double omega = 4.0 * density * chi * std::sqrt(M_PI);  // Enskog, T = 1
-  const double tau = 1.0 / omega;                              // mean collision time
+  double omega = 4.0 * density * chi * std::sqrt(M_PI);  // Enskog, T = 1
+  if (c.mixture) {                                       // sum_s x_s sum_t nu_st at T_s = 1
+    const auto nu = theory::collision_frequencies(mx, {1.0, 1.0});
+    omega = 0.5 * (nu[0] + nu[1] + nu[2] + nu[3]);
+  }
+  const double tau = 1.0 / omega;  // mean collision time
   EngineParams p;
   p.box_length = box;
   p.restitution = c.e;
   p.guard_speed = 1e-8;
   p.collapse_window = 1e-6 * 1048576.0 * tau / (5.0 * c.n);  // as the run driver sets it
-  if (c.heated)
-    p.forcing = WhiteNoiseParams{(1.0 - c.e * c.e) * omega / 6.0, 0.1 * tau, c.n & ~1u, 12345};
+  const double f = c.mixture ? theory::heated_strength(mx, 1.0) : (1.0 - c.e * c.e) * omega / 6.0;
+  if (c.heated) p.forcing = WhiteNoiseParams{f, 0.1 * tau, c.n & ~1u, 12345};
+  std::vector<uint8_t> species;
+  std::vector<double> mass;
+  if (c.mixture) {
+    p.mixture.species = {{1.0, 1.0}, {2.0, 8.0}};
+    for (uint32_t k = 0; k < c.n; ++k) species.push_back(uint8_t(k % 2));
+    for (uint32_t k = 0; k < c.n; ++k) mass.push_back(k % 2 ? 8.0 : 1.0);
+  }
   p.reorder_interval = 2.0 * tau;  // as the run driver sets it (src/run/plan.cpp)
   p.threads = c.threads;
 
   const double rss0 = status_bytes("VmRSS");
   std::unique_ptr<Engine> eng;
   {
-    const auto pos = lattice_positions(c.n, box);
-    const auto vel = maxwellian_velocities(c.n, 1.0, 2026);
-    eng = std::make_unique<Engine>(p, pos, vel);
+    if (c.mixture) {
+      eng = std::make_unique<Engine>(p, lattice_positions(c.n, box, 2.0),
+                                     maxwellian_velocities(c.n, 1.0, 2026, mass), 0, 0, species);
+    } else {
+      const auto pos = lattice_positions(c.n, box);
+      const auto vel = maxwellian_velocities(c.n, 1.0, 2026);
+      eng = std::make_unique<Engine>(p, pos, vel);
+    }
   }
   const bool peak_ok = reset_peak();
   eng->advance_to(2.0 * tau);  // equilibrate: melt the lattice, heated T settles near 1
@@ -135,9 +159,12 @@ void run_case(benchmark::State& state, Case c) {
       "%.0f per CPU second, %.0f kicks/s, %.0f crossings/s, %.2f s per data set (%g collision "
       "times), "
       "%.2f CPU s; T=%.4f, engine %.0f B/particle, peak %.0f B/particle\n",
-      c.heated ? "heated" : "elastic", 100 * c.nu, c.n, c.e, eng->threads(), eng->kernel_name(),
-      coll / wall, coll / cpu, kicks / wall, cross / wall, wall / data_sets, c.data_set,
-      cpu / data_sets, temperature, bytes, peak);
+      c.mixture  ? "mixture (sigma 1:2, m 1:8) heated"
+      : c.heated ? "heated"
+                 : "elastic",
+      100 * c.nu, c.n, c.e, eng->threads(), eng->kernel_name(), coll / wall, coll / cpu,
+      kicks / wall, cross / wall, wall / data_sets, c.data_set, cpu / data_sets, temperature, bytes,
+      peak);
   std::fflush(stdout);
 }
 
@@ -157,6 +184,8 @@ std::vector<Named> cases(bool scaling) {
         {"engine/heated/nu=21.4%/N=477500/threads=1", {477500, 0.214, 0.5, true, 1}},
         {"engine/heated/nu=21.4%/N=477500/threads=all", {477500, 0.214, 0.5, true, 0}},
         {"engine/elastic/nu=21.4%/N=477500/threads=1", {477500, 0.214, 1.0, false, 1}},
+        {"engine/mixture/heated/nu=21.4%/N=477500/threads=1",
+         {477500, 0.214, 0.5, true, 1, 10, true}},
     };
   } else {
     for (uint32_t n : {10000u, 100000u, 477500u, 2000000u, 10000000u})

@@ -3,6 +3,6 @@
 # collision times) and an elastic unheated run at 21.4 %. See docs/performance.md.
 if(benchmark_FOUND)
   add_executable(bench_engine ${CMAKE_CURRENT_LIST_DIR}/bench_engine.cpp)
-  target_link_libraries(bench_engine PRIVATE grangas_engine benchmark::benchmark)
+  target_link_libraries(bench_engine PRIVATE grangas_engine grangas_theory benchmark::benchmark)
   target_include_directories(bench_engine PRIVATE ${PROJECT_SOURCE_DIR}/src)
 endif()
