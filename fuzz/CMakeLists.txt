@@ -26,7 +26,7 @@ add_library(fuzz_parsers STATIC
   ${SRC}/io/config.cpp ${SRC}/io/config_checks.cpp ${SRC}/io/config_json.cpp
   ${SRC}/io/config_reader.cpp ${SRC}/io/config_schema.cpp ${SRC}/io/config_tables.cpp
   ${SRC}/io/config_toml.cpp
-  ${SRC}/io/atomic_file.cpp ${SRC}/sweep/sweep_spec.cpp ${SRC}/run/checkpoint.cpp
+  ${SRC}/io/atomic_file.cpp ${SRC}/run/checkpoint.cpp
   # system.initial: the config reader takes N and the box from an H5MD / extended-XYZ file
   ${SRC}/io/initial_state_file.cpp ${SRC}/io/h5md_reader.cpp ${SRC}/io/h5_file.cpp
   ${SRC}/io/h5_ids.cpp ${SRC}/io/error_text.cpp)
@@ -35,11 +35,14 @@ target_include_directories(fuzz_parsers PUBLIC ${SRC} PRIVATE ${HDF5_C_INCLUDE_D
 target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
                                           nlohmann_json::nlohmann_json ${HDF5_C_LIBRARIES}
                                           ${HDF5_C_HL_LIBRARIES})
-# The checkpoint meaning checks: the plan, the engine (its state decoder) and the sampler.
+# The checkpoint meaning checks and the sweep file's per-point validation: the plan and its
+# checks, the engine (its state decoder) and the sampler.
 file(GLOB CHECK_SRC ${SRC}/engine/*.cpp ${SRC}/forcing/*.cpp ${SRC}/measure/*.cpp
      ${SRC}/theory/*.cpp)
 add_library(fuzz_checks STATIC ${CHECK_SRC} ${SRC}/run/plan.cpp ${SRC}/run/replica_seed.cpp
-                               ${SRC}/run/checkpoint_checks.cpp)
+                               ${SRC}/run/checkpoint_checks.cpp
+                               ${SRC}/run/plan_checks.cpp ${SRC}/run/memory_estimate.cpp
+                               ${SRC}/sweep/sweep_spec.cpp)
 target_compile_options(fuzz_checks PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(fuzz_checks PUBLIC fuzz_parsers grangas::fftw3_threads PkgConfig::FFTW3
                                          grangas::fftw3f_threads PkgConfig::FFTW3F Threads::Threads)
@@ -51,3 +54,4 @@ foreach(target fuzz_config fuzz_sweep fuzz_checkpoint)
   target_link_libraries(${target} PRIVATE fuzz_parsers)
 endforeach()
 target_link_libraries(fuzz_checkpoint PRIVATE fuzz_checks)
+target_link_libraries(fuzz_sweep PRIVATE fuzz_checks)
