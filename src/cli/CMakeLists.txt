@@ -2,7 +2,6 @@
 add_executable(grangas
   main.cpp
   command_run.cpp
-  out_dir.cpp
   command_sweep.cpp
   command_theory.cpp
   command_figures.cpp

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "cli/out_dir.hpp"
+#include "run/out_dir.hpp"
 #include "core/errors.hpp"
 #include "dsmc/run_dsmc.hpp"
 #include "io/config.hpp"

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "cli/command.hpp"
-#include "cli/out_dir.hpp"
+#include "run/out_dir.hpp"
 #include "core/errors.hpp"
 #include "io/config.hpp"
 #include "run/memory_estimate.hpp"

@@ -10,14 +10,12 @@
 #include <exception>
 #include <string>
 #include <string_view>
-#ifdef __GLIBC__
-#include <malloc.h>
-#endif
 
 #include "cli/command.hpp"
 #include "core/errors.hpp"
 #include "io/build_info.hpp"
 #include "io/error_text.hpp"
+#include "run/allocator.hpp"
 
 namespace {
 
@@ -52,14 +50,7 @@ int report(std::string_view kind, const std::string& message, int code) {
 
 int main(int argc, char** argv) {
   using namespace grangas::cli;
-#ifdef __GLIBC__
-  // Blocks of 1 MiB and more are mapped and unmapped on their own, so that memory freed
-  // between phases (the engine's batch scratch, released before the correlation pass) leaves
-  // the process. glibc's default threshold moves up to the size of large blocks once they are
-  // freed, and blocks below it come from the heap: with it, bench_run's peak at N = 477,500
-  // was 438-458 B/particle; with this, 378 (docs/performance.md).
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);
-#endif
+  grangas::use_run_allocator_settings();  // every command, as every run entry point
   CLI::App app{
       "grangas: event-driven simulation of a heated granular gas (Moon, Shattuck & "
       "Swift, PRE 64, 031303, 2001)",

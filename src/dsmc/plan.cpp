@@ -37,7 +37,7 @@ DsmcPlan make_dsmc_plan(const Config& c) {
   const double e = p.restitution;
   // Maxwell: omega and zeta have no a2 factor (the rate does not see the relative speed).
   // Free cooling (run.protocol = "cooling") uses the HCS a2 (theory/hcs.hpp).
-  const bool cooling = c.run.protocol == "cooling";
+  const bool cooling = protocol_of(c) == Protocol::Cooling;
   p.a2_theory = p.kernel != Kernel::HardSpheres ? 0.0
                 : cooling                       ? theory::a2_hcs(3, e)
                                                 : theory::a2_hs(3, e);

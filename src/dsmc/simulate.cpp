@@ -54,7 +54,7 @@ DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
 
   // run.protocol = "cooling": no noise, velocities rescaled to the start T after every step,
   // so the run converges to the scaling state of the HCS (docs/cooling.md).
-  const bool scaled = config.run.protocol == "cooling";
+  const bool scaled = protocol_of(config) == Protocol::Cooling;
   auto advance = [&](uint64_t k) {
     if (!scaled) return solver.advance(k);
     for (uint64_t s = 0; s < k; ++s) {

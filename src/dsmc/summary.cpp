@@ -104,7 +104,7 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   j["dsmc"]["a2_theory"] = hs ? j["theory"]["a2_two_term"] : j["theory"]["a2_mm_exact"];
   j["dsmc"]["a2_theory_name"] = hs ? "a2_two_term" : "a2_mm_exact";
   j["protocol"] = config.run.protocol;
-  if (config.run.protocol == "cooling") {
+  if (protocol_of(config) == Protocol::Cooling) {
     // The scaling state of free cooling (theory/hcs.hpp); the driven-state keys above do not
     // apply to it. The cooling rate in the scaling state is the dissipation at T = target.
     const theory::SonineTwoTerm two = theory::hcs_two_term_linear(p.restitution);

@@ -278,7 +278,7 @@ Config parse_document(std::string_view text, std::string_view source,
   } else {
     resolve_initial(sys, c.system);
   }
-  if (c.run.protocol == "cooling") check_cooling(c);
+  if (protocol_of(c) == Protocol::Cooling) check_cooling(c);
   resolve_kicked(c.system.n_particles, c.forcing);
   check_replicas(c.run);
   resolve_measure(given, c.system.box_length, c.measure);
@@ -286,6 +286,10 @@ Config parse_document(std::string_view text, std::string_view source,
 }
 
 }  // namespace
+
+Protocol protocol_of(const Config& c) {
+  return c.run.protocol == "cooling" ? Protocol::Cooling : Protocol::Steady;
+}
 
 Config parse_config(const std::string& toml_text, const std::vector<std::string>& overrides) {
   return parse_document(toml_text, "the config", overrides);

@@ -22,10 +22,10 @@
 #include <optional>
 #include <thread>
 
-#include "cli/out_dir.hpp"
 #include "io/config.hpp"
 #include "python/bindings.hpp"
 #include "run/analyze.hpp"
+#include "run/out_dir.hpp"
 #include "run/stop.hpp"
 
 namespace grangas::python {
@@ -126,11 +126,11 @@ RunOptions quiet_options(const std::string& out, int threads) {
 
 void bind_run(py::module_& m) {
   m.def(
-      "default_out_dir", [] { return cli::default_out_dir(); },
+      "default_out_dir", [] { return default_out_dir(); },
       "grangas-out/<YYYYmmdd-HHMMSS> (a free name), as `grangas run` without --out");
   m.def(
-      "check_out_dir", [](const std::string& dir) { cli::check_out_dir(dir, true); },
-      py::arg("dir"), "InputError (the CLI's message) if DIR already holds a run");
+      "check_out_dir", [](const std::string& dir) { check_out_dir(dir, true); }, py::arg("dir"),
+      "InputError (the CLI's message) if DIR already holds a run");
   m.def(
       "run_simulation",
       [](const std::string& toml_text, const std::string& out, const py::object& callback,

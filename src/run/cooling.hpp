@@ -2,7 +2,8 @@
 // forcing, e < 1, from system.initial or from the lattice after run.equilibration collisions per
 // particle of elastic dynamics; samples at instants geometric in collisions per particle (their
 // times predicted by Haff's law), compared with Haff's law, the HCS a2 and the shear-mode
-// stability of theory/hcs.hpp. Writes config.toml, run.log, cooling.json and final.h5.
+// stability of theory/hcs.hpp. Run by the one run driver (run/run.hpp) as the protocol of
+// run/cooling_protocol.cpp: writes config.toml, run.log, cooling.json, summary.json, final.h5.
 #pragma once
 #include <cstdint>
 #include <filesystem>
@@ -11,7 +12,6 @@
 
 #include "io/config.hpp"
 #include "measure/cooling_observables.hpp"
-#include "run/run.hpp"
 
 namespace grangas {
 
@@ -84,12 +84,5 @@ std::string cooling_json(const Config& config, const std::vector<CoolingPoint>& 
 // The run.log line of a written cooling.json: how long the run followed Haff's law, whether and
 // when the shear mode left it (with the linear-stability prediction), the scaling a2.
 std::string cooling_report_line(const std::filesystem::path& cooling_json_file);
-
-// Runs the protocol in options.out_dir (R = run.replicas replicas, in DIR/replica-k when
-// R > 1), resuming from the checkpoints there if any. Checkpoints (checkpoint.bin) every
-// output.checkpoint_seconds, at any moment of an interval, and on SIGINT/SIGTERM; a resumed run
-// equals the uninterrupted one bit for bit. Returns 0, 3 (collapse; the samples so far are
-// written) or 128 + signal (stopped: a checkpoint is written, --resume continues).
-int run_cooling(const Config& config, const RunOptions& options);
 
 }  // namespace grangas

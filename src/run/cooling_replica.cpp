@@ -6,17 +6,16 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "core/errors.hpp"
-#include "core/wall_clock.hpp"
 #include "engine/engine.hpp"
 #include "io/atomic_file.hpp"
 #include "io/final_state.hpp"
+#include "io/trajectory_output.hpp"
 #include "run/cooling_state.hpp"
+#include "run/replica_session.hpp"
 #include "run/start_state.hpp"
-#include "run/stop.hpp"
 #include "run/thermo.hpp"
 #include "theory/enskog.hpp"
 #include "theory/hcs.hpp"
@@ -26,7 +25,6 @@ namespace grangas {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
@@ -42,7 +40,7 @@ EngineParams cooling_params(const RunPlan& plan, const Config& c, double t_start
   return ep;
 }
 
-ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedCheckpoint> resume) {
+ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> resume) {
   const Config& config = job.config;
   const RunPlan& plan = job.plan;
   const auto r = uint32_t(config.run.replicas);
@@ -59,37 +57,26 @@ ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedChec
     st.seed = replica_seed(config.run.seed, job.replica, r);
   }
   if (st.phase == ReplicaPhase::Done) return st;
-  CheckpointWriter writer(job.dir, resume ? resume->newest_ok : true);
-  const Clock::time_point wall0 = Clock::now();
-  const double wall_before = st.wall_seconds, e = plan.restitution;
-  Clock::time_point last_checkpoint = Clock::now(), last_wake = Clock::now();
-  auto checkpoint = [&](const Engine& eng) {
-    st.time = eng.time();
-    st.stats = eng.stats();
-    st.protocol_state = encode_cooling_progress(prog);
-    st.wall_seconds = wall_before + seconds_since(wall0);
-    writer.write(st, &eng, false);  // the engine state streamed from eng; no particles by id
-    ++st.sequence;
-    last_checkpoint = Clock::now();
-  };
-  // The engine wakes up every `wake` seconds of wall time inside an interval (its predicate
-  // never changes the trajectory): a stop is honoured and a due checkpoint written there.
-  const double wake = std::min(0.5, config.output.checkpoint_seconds);
-  const Engine::Interrupt interrupt = [&] {
-    return stop_signal() != 0 || seconds_since(last_wake) >= wake;
-  };
-  auto woken = [&](const Engine& eng) {  // true: stop here (a checkpoint of this moment)
-    last_wake = Clock::now();
-    const bool stop = stop_signal() != 0;
-    if (stop || seconds_since(last_checkpoint) >= config.output.checkpoint_seconds) checkpoint(eng);
-    return stop;
+  const double e = plan.restitution;
+  ReplicaSession session(
+      job, st, resume ? resume->newest_ok : true,
+      [&](const Engine&) { st.protocol_state = encode_cooling_progress(prog); },
+      false);  // the engine state alone: a cooling checkpoint holds no particles by id
+  const Engine::Interrupt& interrupt = session.interrupt();
+  // Work in collisions per particle: the elastic equilibration's, then the cooling's.
+  const bool elastic = config.system.initial.empty() && config.run.equilibration > 0;
+  const double eq_work = elastic ? config.run.equilibration : 0.0;
+  const double work = eq_work + config.run.cooling_collisions;
+  auto per_particle = [&](const Engine& eng) {
+    return 2.0 * double(eng.stats().collisions) / plan.n;
   };
 
   if (st.phase == ReplicaPhase::Equilibrating) {
-    const EngineParams ep = cooling_params(plan, config, plan.temperature, 1.0);
+    EngineParams ep = cooling_params(plan, config, plan.temperature, 1.0);
+    ep.threads = job.engine_threads;
     std::optional<StartState> start;
     if (!resume) start = start_state(config, plan, st.seed);
-    if (!resume && (start->from_file || config.run.equilibration <= 0)) {
+    if (!resume && !elastic) {
       prog.t_start = temperature_of(start->vel);  // a cooling run from a file cools at once
       st.pos = std::move(start->pos);
       st.vel = std::move(start->vel);
@@ -99,16 +86,18 @@ ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedChec
       start.reset();
       if (resume) el.restore_stats(st.stats);
       while (!el.advance_to(plan.equilibration_time, interrupt))
-        if (woken(el)) return st;
+        if (session.woken(el, std::min(per_particle(el), eq_work) / work, "elastic equilibration"))
+          return st;
       el.state_by_id(st.pos, st.vel);
       prog.t_start = temperature_of(st.vel);
-      job.log(fmt::format("elastic equilibration: {} collisions per particle",
-                          2.0 * double(el.stats().collisions) / plan.n));
+      job.log(fmt::format("elastic equilibration: {} collisions per particle", per_particle(el)));
+      session.progress(eq_work / work, "elastic equilibration");
     }
   }
   const double a2_theory = theory::a2_hcs(3, e);
   const theory::HaffLaw haff = theory::haff_law(e, plan.volume_fraction, prog.t_start, a2_theory);
-  const EngineParams ep = cooling_params(plan, config, prog.t_start, e);
+  EngineParams ep = cooling_params(plan, config, prog.t_start, e);
+  ep.threads = job.engine_threads;
   Engine eng = st.phase == ReplicaPhase::Measuring ? Engine(ep, st.engine_state)
                                                    : Engine(ep, st.pos, st.vel, 0.0);
   if (st.phase == ReplicaPhase::Measuring) {
@@ -124,16 +113,20 @@ ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedChec
   std::string().swap(st.engine_state);
   std::vector<Vec3>().swap(st.pos);
   std::vector<Vec3>().swap(st.vel);
+  // output.snapshots: one frame per sample; a resumed replica continues after its samples.
+  TrajectoryOutput trajectory(config.output, job.dir, plan.box_length, std::size_t(plan.n),
+                              st.config_toml, prog.pts.size());
 
   const std::vector<double> cs =
       cooling_schedule(config.run.cooling_collisions, config.run.cooling_samples);
+  auto status = [&](size_t k) { return fmt::format("sample {} of {}", k + 1, cs.size()); };
   try {
     for (size_t k = prog.pts.size(); k < cs.size(); ++k) {
       // Haff's law in collisions per particle, c = (2 / gamma) ln(1 + t / t0), inverted.
       const double t = haff.t0 * std::expm1(0.5 * haff.gamma * cs[k]);
       bool stopped = false;
       while (k > 0 && !eng.advance_to(t, interrupt))
-        if (woken(eng)) {
+        if (session.woken(eng, (eq_work + per_particle(eng)) / work, status(k))) {
           stopped = true;
           break;
         }
@@ -152,7 +145,9 @@ ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedChec
           dt > 0 ? 2.0 * (now.ke_integral - last->ke_integral) / (3.0 * plan.n * dt) : prog.t_start;
       p.haff_temperature = haff.temperature(p.time);
       p.guarded = now.guarded_collisions;
-      p.obs = measure::cooling_observables(eng.snapshot());
+      const Snapshot snap = eng.snapshot();
+      p.obs = measure::cooling_observables(snap);
+      trajectory.append(snap, int64_t(k));
       prog.pts.push_back(p);
       if (k % 10 == 0 || k + 1 == cs.size())
         job.log(
@@ -160,17 +155,20 @@ ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedChec
                         "T_shear / T = {:.3g}",
                         p.collisions, p.time, p.obs.temperature, p.haff_temperature, p.obs.a2,
                         p.obs.shear_temperature / p.obs.temperature));
-      if (k + 1 < cs.size() && woken(eng)) return st;
+      session.progress(k + 1 == cs.size() ? 1.0 : (eq_work + p.collisions) / work,
+                       fmt::format("T = {:.4g}", p.obs.temperature));
+      if (k + 1 < cs.size() && session.woken(eng, (eq_work + p.collisions) / work, status(k + 1)))
+        return st;
     }
   } catch (const CollapseError& err) {
-    st.failure = err.what();
-    st.exit_code = 3;
-    job.log("error: " + st.failure);
+    session.collapse(err);
   }
   st.phase = ReplicaPhase::Done;
+  trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpsdump)
   write_file_atomic(job.dir / "cooling.json", cooling_replica_json(config, prog.pts, st.failure));
   write_final_state(job.dir, eng.snapshot(), st.config_toml, int64_t(prog.pts.size()));
-  checkpoint(eng);  // the final one: a resume of a finished run rewrites nothing
+  session.checkpoint(eng);  // the final one: a resume of a finished run rewrites nothing
+  session.progress(1.0, "done");
   return st;
 }
 

@@ -3,7 +3,9 @@
 // elastic dynamics, the inelastic engine sampled at instants geometric in collisions per
 // particle. Checkpoints (checkpoint.bin, the ReplicaState of run/replica_state.hpp with the
 // samples in protocol_state) every output.checkpoint_seconds at any moment and on a stop;
-// writes cooling.json and final.h5 in its directory when done.
+// writes cooling.json and final.h5 in its directory when done, and with output.snapshots
+// trajectory.h5 (one frame per sample). Progress: collisions per particle done of
+// run.equilibration (elastic) + run.cooling_collisions.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -20,20 +22,12 @@
 
 namespace grangas {
 
-struct CoolingJob {
-  const Config& config;
-  const RunPlan& plan;
-  uint32_t replica = 0;
-  std::filesystem::path dir;  // replica_dir(...)
-  std::function<void(const std::string&)> log;
-};
-
 // Engine parameters for e at the starting temperature t_start, no forcing.
 EngineParams cooling_params(const RunPlan& plan, const Config& c, double t_start, double e);
 
 // Runs the replica from `resume` or from the start. Returns its state: phase Done when
 // finished (failure set after a collapse), an earlier phase when stopped (checkpoint written).
-ReplicaState run_cooling_replica(const CoolingJob& job, std::optional<LoadedCheckpoint> resume);
+ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> resume);
 
 // The samples a replica's state holds.
 std::vector<CoolingPoint> cooling_points(const ReplicaState& st, const Config& config);

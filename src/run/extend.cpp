@@ -39,7 +39,7 @@ Config extended_config(const std::filesystem::path& dir,
   text << in.rdbuf();
   const Config old = parse_config(text.str());
   const Config next = parse_config(text.str(), overrides);
-  if (old.run.protocol == "cooling")
+  if (protocol_of(old) == Protocol::Cooling)
     throw InputError(
         "run.protocol = \"cooling\" runs cannot be extended with --resume --set "
         "(increase run.cooling_collisions in a new run from its final.h5)");

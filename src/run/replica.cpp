@@ -5,24 +5,21 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <stdexcept>
 
 #include "core/errors.hpp"
 #include "core/random.hpp"
-#include "core/wall_clock.hpp"
 #include "io/final_state.hpp"
 #include "io/trajectory_output.hpp"
 #include "measure/sampler.hpp"
+#include "run/replica_session.hpp"
 #include "run/start_state.hpp"
-#include "run/stop.hpp"
 
 namespace grangas {
 
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 ReplicaState fresh_state(const ReplicaJob& job) {
   ReplicaState st;
@@ -55,13 +52,10 @@ fs::path replica_dir(const fs::path& run_dir, uint32_t replica, uint32_t replica
 }
 
 ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> resume) {
-  const Clock::time_point wall0 = Clock::now();
   const RunPlan& plan = job.plan;
   fs::create_directories(job.dir);
   ReplicaState st = resume ? std::move(resume->state) : fresh_state(job);
-  CheckpointWriter writer(job.dir, resume ? resume->newest_ok : true);
   if (st.phase == ReplicaPhase::Done) return st;
-  const double wall_before = st.wall_seconds;
 
   Config rc = job.config;
   rc.run.seed = st.seed;
@@ -85,59 +79,30 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   TrajectoryOutput trajectory(job.config.output, job.dir, plan.box_length, std::size_t(plan.n),
                               st.config_toml,
                               st.phase == ReplicaPhase::Measuring ? st.sets.size() : 0);
-
-  Clock::time_point last_checkpoint = Clock::now();
-  auto checkpoint = [&] {
-    st.time = eng.time();
-    st.kick_step = eng.kick_step();
-    st.strength = eng.noise_strength();
-    st.stats = eng.stats();
-    st.sampler = sampler.state();
-    st.wall_seconds = wall_before + seconds_since(wall0);
-    // The engine state and the particles by id go straight from the engine into the file:
-    // no copy of them (~300 bytes per particle at N = 477,500 before) is ever held.
-    writer.write(st, &eng);
-    ++st.sequence;
-    last_checkpoint = Clock::now();
-  };
-  // At a boundary: checkpoint when due or when asked to stop; true = stop here.
-  auto boundary = [&] {
-    const bool stop = stop_signal() != 0;
-    if (stop || seconds_since(last_checkpoint) >= job.config.output.checkpoint_seconds)
-      checkpoint();
-    return stop;
-  };
-  const double units = 1.0 + st.data_sets;
-  // Inside an interval the engine wakes up every `wake` seconds of wall time (its predicate
-  // is read every few thousand events and never changes the trajectory); then a stop is
-  // honoured, a due checkpoint written, progress reported, wherever the run is.
-  const double wake = std::min({0.5, job.config.output.checkpoint_seconds,
-                                std::max(0.05, job.config.output.progress_seconds)});
-  Clock::time_point last_wake = Clock::now();
-  const Engine::Interrupt interrupt = [&] {
-    return stop_signal() != 0 || seconds_since(last_wake) >= wake;
-  };
-  // After an interrupted advance: true = stop here (a checkpoint of this moment is written).
-  auto woken = [&](double done_units, const std::string& status) {
-    last_wake = Clock::now();
-    if (boundary()) return true;
-    job.progress(done_units / units, status);
-    return false;
-  };
+  ReplicaSession session(
+      job, st, resume ? resume->newest_ok : true,
+      [&](const Engine& e) {
+        st.kick_step = e.kick_step();
+        st.strength = e.noise_strength();
+        st.sampler = sampler.state();
+      },
+      true);
+  const Engine::Interrupt& interrupt = session.interrupt();
+  const double units = 1.0 + st.data_sets;  // the equilibration counts as one data set
   try {
     while (st.phase == ReplicaPhase::Equilibrating) {
       const double eq_done = std::min(1.0, st.eq.result.stages / 5.0);
       if (!equilibrate_stage(eng, plan, st.eq, job.log, interrupt)) {
-        if (woken(eq_done, "equilibrating")) return st;
+        if (session.woken(eng, eq_done / units, "equilibrating")) return st;
         continue;
       }
-      job.progress(std::min(1.0, st.eq.result.stages / 5.0) / units, "equilibrating");
+      session.progress(std::min(1.0, st.eq.result.stages / 5.0) / units, "equilibrating");
       if (st.eq.done) {
         st.phase = ReplicaPhase::Measuring;
         st.t_start = eng.time();
         st.start = eng.stats();
       }
-      if (boundary()) return st;
+      if (session.boundary(eng)) return st;
     }
     while (st.phase == ReplicaPhase::Measuring) {
       const size_t k = st.sets.size();
@@ -155,7 +120,9 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
       const double t1 = data_set_time(plan, st.seed, st.t_start, k);
       if (!eng.advance_to(t1, interrupt)) {
         const double part = std::clamp((eng.time() - t0) / (t1 - t0), 0.0, 1.0);
-        if (woken(1.0 + k + part, fmt::format("data set {} of {}", k + 1, st.data_sets))) return st;
+        if (session.woken(eng, (1.0 + k + part) / units,
+                          fmt::format("data set {} of {}", k + 1, st.data_sets)))
+          return st;
         continue;
       }
       st.in_set = false;
@@ -166,21 +133,18 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
       st.sets.push_back(thermo_between(a, eng.stats(), t1 - t0, plan.n, snap, eng.momentum()));
       trajectory.append(snap, int64_t(k));
       sampler.add(std::move(snap));  // consumed: its velocities become the peculiar ones
-      job.progress((2.0 + k) / units, fmt::format("T = {:.4f}", st.sets.back().temperature));
-      if (st.sets.size() < st.data_sets && boundary()) return st;
+      session.progress((2.0 + k) / units, fmt::format("T = {:.4f}", st.sets.back().temperature));
+      if (st.sets.size() < st.data_sets && session.boundary(eng)) return st;
     }
   } catch (const CollapseError& err) {
-    st.failure = err.what();
-    st.exit_code = 3;
-    st.phase = ReplicaPhase::Done;
-    job.log(std::string("error: ") + st.failure);
+    session.collapse(err);
   }
   st.phase = ReplicaPhase::Done;
   trajectory.close();  // publishes trajectory.h5 (and .xyz / .lammpsdump)
   // final.h5: the state to seed the next run from (system.initial), in every replica's dir;
   // before the final checkpoint, so a run that dies in between writes it again on resume.
   write_final_state(job.dir, eng.snapshot(), st.config_toml, int64_t(st.sets.size()));
-  checkpoint();  // the final one: everything the pooled summary needs
+  session.checkpoint(eng);  // the final one: everything the pooled summary needs
   return st;
 }
 

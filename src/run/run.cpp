@@ -1,6 +1,7 @@
-// run/run.cpp — one run: config -> replicas -> pooled outputs (config.toml, run.log,
-// checkpoints, summary.json, results.h5), all written atomically into the run directory.
-// Replicas run on threads; each checkpoints itself, so a run resumes replica by replica.
+// run/run.cpp — the one run driver, for every protocol (run/protocol.hpp): config -> replicas
+// -> pooled outputs (config.toml, run.log, checkpoints, summary.json and the protocol's files),
+// all written atomically into the run directory. Replicas run on threads (or on mpirun's
+// ranks through run_replica_in); each checkpoints itself, so a run resumes replica by replica.
 #include "run/run.hpp"
 
 #include <fmt/format.h>
@@ -20,15 +21,14 @@
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
 #include "io/run_dir_lock.hpp"
+#include "run/allocator.hpp"
 #include "run/checkpoint.hpp"
-#include "run/checkpoint_checks.hpp"
-#include "run/cooling.hpp"
 #include "run/extend.hpp"
 #include "run/plan.hpp"
 #include "run/plan_checks.hpp"
+#include "run/protocol.hpp"
 #include "run/replica.hpp"
 #include "run/stop.hpp"
-#include "run/summary.hpp"
 
 namespace grangas {
 
@@ -54,40 +54,27 @@ class RunLog {
 };
 
 void log_header(RunLog& log, const Config& config, const RunPlan& plan) {
-  log(fmt::format(
-      "grangas run: N = {}, L = {:.6g}, nu = {:.6g}, e = {}, seed = {}{}", plan.n, plan.box_length,
-      plan.volume_fraction, plan.restitution, config.run.seed,
-      config.run.replicas > 1 ? fmt::format(", {} replicas", config.run.replicas) : std::string()));
-  log(fmt::format(
-      "time unit: Enskog mean collision time tau = {:.6g}; F = {:.6g}; dtbar = {:.4g} tau",
-      plan.collision_time, plan.strength, config.forcing.kick_interval));
-  if (!plan.note.empty()) log("note: " + plan.note);
+  for (const std::string& line : protocol_driver(config).header(config, plan)) log(line);
 }
 
 // The replica's newest intact checkpoint, checked against the run's configuration; lines
 // about refused files are added to `warnings` (written to run.log once nothing can fail).
 std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::path& dir, uint32_t k,
                                              std::vector<std::string>& warnings) {
+  const ProtocolDriver& proto = protocol_driver(config);
   const auto r = uint32_t(config.run.replicas);
   const RunPlan plan = make_plan(config);
-  auto meaning = [&](const ReplicaState& s) {
-    // A checkpoint of another configuration is refused as such (below), not as nonsense.
-    Config saved = parse_config(s.config_toml);
-    saved.output = config.output;
-    if (saved == config) check_checkpoint_meaning(s, config, plan, k);
-  };
+  auto meaning = [&](const ReplicaState& s) { proto.check_meaning(s, config, plan, k); };
   std::optional<LoadedCheckpoint> c = load_checkpoint(replica_dir(dir, k, r), meaning);
   if (!c) return c;
   for (const std::string& w : c->warnings)
     warnings.push_back("warning: " + w + "; using the previous checkpoint");
   Config saved = parse_config(c->state.config_toml);
-  saved.output = config.output;  // checkpoint and progress intervals may change on resume
-  saved.run.data_sets = config.run.data_sets;    // and the data sets may grow (run/extend.hpp)
-  saved.engine.threads = config.engine.threads;  // so may the thread count (same results)
+  proto.resumable(saved, config);
   if (!(saved == config) || c->state.replica != k || c->state.replicas != r)
     throw InputError(fmt::format("checkpoint '{}' belongs to another configuration than '{}'",
                                  c->file.string(), (dir / "config.toml").string()));
-  extend_replica_state(c->state, config);
+  proto.adapt(c->state, config);
   return c;
 }
 
@@ -105,31 +92,34 @@ ReplicaJob make_job(const Config& config, const RunPlan& plan, const fs::path& d
                     engine_threads};
 }
 
-void report_stop(RunLog& log, const fs::path& dir, const std::vector<ReplicaState>& reps) {
+void report_stop(RunLog& log, const Config& config, const fs::path& dir,
+                 const std::vector<ReplicaState>& reps) {
+  const ProtocolDriver& proto = protocol_driver(config);
   size_t done = 0, total = 0;
   for (const ReplicaState& r : reps) {
-    done += r.sets.size();
-    total += r.data_sets;
+    const auto [d, t] = proto.done_of(r, config);
+    done += d;
+    total += t;
   }
-  const int sig = stop_signal();
-  const std::string line = fmt::format(
-      "interrupted by {} after {} of {} data sets; checkpoint written; resume with: grangas run "
+  log(fmt::format(
+      "interrupted by {} after {} of {} {}; checkpoint written; resume with: grangas run "
       "--resume {}",
-      signal_name(sig), done, total, dir.string());
-  log(line);
+      signal_name(stop_signal()), done, total, proto.units(), dir.string()));
 }
 
 // Runs every replica not yet done, on up to `threads` threads, and returns their states.
 std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan,
                                        const fs::path& dir, const RunOptions& options, RunLog& log,
                                        std::vector<std::optional<LoadedCheckpoint>> resume) {
+  const ProtocolDriver& proto = protocol_driver(config);
   const auto r = uint32_t(config.run.replicas);
-  for (uint32_t k = 0; k < r; ++k)
-    if (resume[k] && resume[k]->state.phase != ReplicaPhase::Done)
-      log(fmt::format("{}resuming from {} ({} of {} data sets done)",
-                      r > 1 ? fmt::format("[replica {}] ", k) : std::string(),
-                      resume[k]->file.filename().string(), resume[k]->state.sets.size(),
-                      resume[k]->state.data_sets));
+  for (uint32_t k = 0; k < r; ++k) {
+    if (!resume[k] || resume[k]->state.phase == ReplicaPhase::Done) continue;
+    const auto [done, total] = proto.done_of(resume[k]->state, config);
+    log(fmt::format("{}resuming from {} ({} of {} {} done)",
+                    r > 1 ? fmt::format("[replica {}] ", k) : std::string(),
+                    resume[k]->file.filename().string(), done, total, proto.units()));
+  }
 
   std::vector<double> frac(r, 0.0);
   std::mutex mu;
@@ -156,8 +146,9 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
   auto worker = [&] {
     for (uint32_t k = next++; k < r; k = next++) {
       try {
-        states[k] = run_replica(make_job(config, plan, dir, k, log, progress_of(k), engine_threads),
-                                resume[k]);
+        states[k] =
+            proto.run_replica(make_job(config, plan, dir, k, log, progress_of(k), engine_threads),
+                              std::move(resume[k]));
       } catch (...) {
         errors[k] = std::current_exception();
       }
@@ -184,6 +175,8 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
 }
 
 int run_dir(const Config& config, const RunOptions& options) {
+  use_run_allocator_settings();
+  const ProtocolDriver& proto = protocol_driver(config);
   const fs::path dir = options.out_dir;
   // The one validation of run, --dry-run and sweeps (run/plan_checks.hpp), before any file.
   const RunPlan plan =
@@ -193,8 +186,6 @@ int run_dir(const Config& config, const RunOptions& options) {
   const auto r = uint32_t(config.run.replicas);
   RunDirLock lock(dir);
   for (uint32_t k = 0; r > 1 && k < r; ++k) remove_stale_temporaries(replica_dir(dir, k, r));
-  // Free cooling: its own replica loop and checkpoints (run/cooling.hpp).
-  if (config.run.protocol == "cooling") return run_cooling(config, options);
   // Everything that can refuse the run happens before the first byte is written.
   std::vector<std::string> warnings;
   std::vector<std::optional<LoadedCheckpoint>> resume(uint32_t(config.run.replicas));
@@ -203,6 +194,7 @@ int run_dir(const Config& config, const RunOptions& options) {
     resume[k] = load_replica(config, dir, k, warnings);
     any = any || resume[k].has_value();
   }
+  if (!any) proto.check_start(config, plan);
   prepare_run_dir(config, dir);
   RunLog log(dir / "run.log", !options.quiet);
   if (!any) log_header(log, config, plan);
@@ -211,14 +203,14 @@ int run_dir(const Config& config, const RunOptions& options) {
       run_replicas(config, plan, dir, options, log, std::move(resume));
   for (const ReplicaState& s : reps) {
     if (s.phase != ReplicaPhase::Done) {
-      report_stop(log, dir, reps);
+      report_stop(log, config, dir, reps);
       if (options.quiet) std::cerr << "grangas: see " << (dir / "run.log").string() << '\n';
       return interrupted_exit_code(stop_signal());
     }
   }
   const PoolOutcome out =
-      pool_replicas(config, plan, reps, dir, [&](const std::string& s) { log(s); });
-  if (options.print_summary && !options.quiet) std::cout << summary_text(out.summary);
+      proto.pool(config, plan, reps, dir, [&](const std::string& s) { log(s); });
+  if (options.print_summary && !options.quiet) std::cout << proto.summary_text(out.summary);
   return out.exit_code;
 }
 
@@ -271,6 +263,8 @@ int extend_simulation(const RunOptions& options, const std::vector<std::string>&
 
 ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t replica,
                             bool quiet) {
+  use_run_allocator_settings();
+  const ProtocolDriver& proto = protocol_driver(config);
   const RunPlan plan = make_plan(config);
   // mpirun ranks share the run directory (held shared, so that no `run --resume` enters): each
   // locks the directory of its replica.
@@ -281,12 +275,13 @@ ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t 
   prepare_run_dir(config, dir);
   std::vector<std::string> warnings;
   std::optional<LoadedCheckpoint> resume = load_replica(config, dir, replica, warnings);
+  if (!resume) proto.check_start(config, plan);
   RunLog log(dir / "run.log", !quiet);
   if (replica == 0 && !resume) log_header(log, config, plan);
   for (const std::string& w : warnings) log(w);
   // One process per core under a launcher: all cores only when engine.threads asks for them.
   const unsigned engine_threads = config.engine.threads > 0 ? unsigned(config.engine.threads) : 1;
-  return run_replica(
+  return proto.run_replica(
       make_job(
           config, plan, dir, replica, log, [](double, const std::string&) {}, engine_threads),
       std::move(resume));
@@ -304,7 +299,8 @@ PoolOutcome finish_run(const Config& config, const fs::path& dir, bool quiet) {
       throw std::runtime_error(fmt::format("replica {} of '{}' has not finished", k, dir.string()));
     reps.push_back(std::move(c->state));
   }
-  return pool_replicas(config, plan, reps, dir, [&](const std::string& s) { log(s); });
+  return protocol_driver(config).pool(config, plan, reps, dir,
+                                      [&](const std::string& s) { log(s); });
 }
 
 }  // namespace grangas

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "io/run_dir_lock.hpp"
+#include "run/protocol.hpp"
 #include "run/stop.hpp"
-#include "run/summary.hpp"
 #include "sweep/mpi_schedule.hpp"
 #include "sweep/sweep_table.hpp"
 
@@ -53,7 +53,7 @@ int run_replicas_mpi(const Config& config, const RunOptions& options) {
       return interrupted_exit_code(sig);
     }
     if (outcome.status == "ok" && options.print_summary && !options.quiet)
-      std::cout << summary_text(outcome.summary);
+      std::cout << protocol_driver(config).summary_text(outcome.summary);
     if (!outcome.error.empty()) std::cerr << "grangas: error: " << outcome.error << '\n';
     return outcome.exit_code;
   });
@@ -73,9 +73,9 @@ int run_sweep_mpi(const SweepSpec& spec, const SweepOptions& options) {
     for (size_t p = 0; p < spec.points.size(); ++p)
       runs.push_back({fs::path(options.out_dir) / spec.points[p].name, spec.points[p].config,
                       spec.points[p].method == Method::dsmc ||
-                          (t.rank() == 0 && rows[p].status != "pending")});
+                          (t.rank() == 0 && rows[p].status == "ok")});  // failed: tried again
     size_t done = 0;
-    for (const PointOutcome& r : rows) done += r.status != "pending";
+    for (const PointOutcome& r : rows) done += r.status == "ok";
     auto finished = [&](size_t i, const PointOutcome& o) {
       rows[i] = o;
       write_sweep_table(options.out_dir, spec, rows);
@@ -85,7 +85,7 @@ int run_sweep_mpi(const SweepSpec& spec, const SweepOptions& options) {
     int sig = schedule_runs(t, runs, finished);
     if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : kExitOk;
     for (size_t p = 0; p < spec.points.size() && sig == 0; ++p)
-      if (spec.points[p].method == Method::dsmc && rows[p].status == "pending") {
+      if (spec.points[p].method == Method::dsmc && rows[p].status != "ok") {
         finished(p, run_dsmc_point(spec.points[p].config,
                                    fs::path(options.out_dir) / spec.points[p].name));
         sig = stop_signal();

@@ -13,6 +13,7 @@
 
 #include "core/exit_codes.hpp"
 #include "run/checkpoint.hpp"
+#include "run/protocol.hpp"
 #include "run/replica.hpp"
 #include "run/run.hpp"
 #include "run/stop.hpp"
@@ -75,10 +76,7 @@ class Master {
       const auto r = uint32_t(c.run.replicas);
       for (uint32_t k = 0; k < r; ++k) {
         if (replica_done(runs_[i], k)) continue;
-        const double sets = replica_data_sets(uint32_t(c.run.data_sets), k, r);
-        queue_.push_back({i, k,
-                          double(c.system.n_particles) *
-                              (c.run.equilibration + sets * c.run.data_set_interval)});
+        queue_.push_back({i, k, protocol_driver(c).cost(c, k)});
         ++remaining_[i];
       }
       if (remaining_[i] == 0) finish(i);

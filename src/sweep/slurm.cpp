@@ -49,12 +49,13 @@ DIR='{dir}'
 GRANGAS='{exe}'
 POINT=$(sed -n "$((SLURM_ARRAY_TASK_ID + 1))p" "$DIR/points.txt")
 P="$DIR/$POINT"
-if [ -e "$P/summary.json" ]; then echo "$POINT: already finished"; exit 0; fi
+if grep -qs '"status": "ok"' "$P/summary.json"; then echo "$POINT: already finished"; exit 0; fi
 {method}if [ $METHOD = dsmc ]; then
-  # The DSMC has no checkpoints: a task stopped before its end starts again.
-  rm -f "$P/run.log" "$P/results.h5"
+  # The DSMC has no checkpoints: a task stopped before its end (or failed) starts again.
+  rm -f "$P/run.log" "$P/results.h5" "$P/summary.json"
   "$GRANGAS" dsmc "$P/config.toml" --out "$P" --quiet &
-elif [ -e "$P/run.log" ] || [ -e "$P/checkpoint.bin" ] || [ -e "$P/checkpoint.prev.bin" ]; then
+elif [ -e "$P/run.log" ] || [ -e "$P/summary.json" ] || [ -e "$P/checkpoint.bin" ] ||
+     [ -e "$P/checkpoint.prev.bin" ]; then
   "$GRANGAS" run --resume "$P" --quiet &
 else
   "$GRANGAS" run "$P/config.toml" --out "$P" --quiet &

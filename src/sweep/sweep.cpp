@@ -119,7 +119,7 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
   std::vector<PointOutcome> rows = open_sweep_dir(spec, options.out_dir);
   std::vector<size_t> todo;
   for (size_t p = 0; p < rows.size(); ++p)
-    if (rows[p].status == "pending") todo.push_back(p);
+    if (rows[p].status != "ok") todo.push_back(p);  // a failed point is tried again
   size_t done = rows.size() - todo.size();
   const unsigned jobs = unsigned(
       std::clamp<size_t>(size_t(std::max(1, options.jobs)), 1, std::max<size_t>(1, todo.size())));

@@ -152,3 +152,25 @@ def test_load_curves_xarray_dataframe(tiny, tmp_path):
     # (temperature.mean is the time average over the intervals, docs/measurements.md).
     assert df["temperature"].mean() == pytest.approx(
         r.summary["temperature"]["snapshot"]["mean"], rel=1e-12)
+
+
+COOLING = {"system": {"n_particles": 500, "volume_fraction": 0.02, "restitution": 0.6},
+           "forcing": {"kind": "none"},
+           "run": {"protocol": "cooling", "equilibration": 10, "cooling_collisions": 10,
+                   "cooling_samples": 8, "replicas": 2}}
+
+
+def test_cooling_progress_reaches_the_callback(exe, tmp_path):
+    """A cooling run reports progress like a steady one (the one run driver): increasing, ending
+    at the whole (one unit per replica), and writes what `grangas run` writes."""
+    calls = []
+    r = grangas.run(COOLING, out=tmp_path / "py", threads=2,
+                    progress=lambda d, t, s: calls.append((d, t, s)))
+    assert r.exit_code == 0 and r.summary["protocol"] == "cooling" and r.summary["status"] == "ok"
+    # every sample of both replicas at least
+    assert len(calls) >= 2 * 8 and all(t == 2 for _, t, _ in calls)
+    assert all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    assert calls[-1][0] == pytest.approx(2)
+    cli(exe, "run", tmp_path / "py" / "config.toml", "--out", tmp_path / "cli", "-q")
+    cooling = [json.loads((tmp_path / d / "cooling.json").read_text()) for d in ("py", "cli")]
+    assert cooling[0] == cooling[1]

@@ -9,6 +9,8 @@ grangas_add_test(test_sampling_phase SOURCES test_sampling_phase.cpp LIBS granga
 grangas_add_test(test_collapse_model SOURCES test_collapse_model.cpp LIBS grangas_run)
 # Free cooling: checkpoints and resume bit for bit, replicas and their ensemble (seconds).
 grangas_add_test(test_cooling_resume SOURCES test_cooling_resume.cpp LIBS grangas_run)
+# Free cooling on the one run driver: replicas on threads, progress, summary.json, snapshots.
+grangas_add_test(test_cooling_driver SOURCES test_cooling_driver.cpp LIBS grangas_run)
 # Free cooling above L_c: the shear instability and its report (seconds).
 grangas_add_test(test_cooling_instability SOURCES test_cooling_instability.cpp LIBS grangas_run)
 # The long HCS validations (minutes; docs/cooling.md): ctest -L long -R CoolingLong

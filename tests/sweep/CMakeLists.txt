@@ -15,3 +15,11 @@ grangas_add_test(test_sweep_method SOURCES test_sweep_method.cpp LIBS grangas_ru
 target_include_directories(test_sweep_method PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(test_sweep_method PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
 add_dependencies(test_sweep_method grangas)
+# Every protocol on every path: cooling points serial, -j 2, mpirun and Slurm; a rerun retries.
+grangas_add_test(test_sweep_protocols SOURCES test_sweep_protocols.cpp LIBS grangas_run
+                 ${HDF5_C_LIBRARIES}
+                 ENVIRONMENT OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+                             ${GRANGAS_SANITIZE_MPI_ENV})
+target_include_directories(test_sweep_protocols PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(test_sweep_protocols PRIVATE GRANGAS_EXE="$<TARGET_FILE:grangas>")
+add_dependencies(test_sweep_protocols grangas)

@@ -1,4 +1,5 @@
-#include "cli/out_dir.hpp"
+// run/out_dir.cpp — see out_dir.hpp.
+#include "run/out_dir.hpp"
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -8,7 +9,7 @@
 
 #include "core/errors.hpp"
 
-namespace grangas::cli {
+namespace grangas {
 
 namespace {
 namespace fs = std::filesystem;
@@ -52,4 +53,4 @@ void check_out_dir(const std::string& dir, bool resume_hint) {
           resume_hint ? fmt::format(", or continue it with 'grangas run --resume {}'", dir) : ""));
 }
 
-}  // namespace grangas::cli
+}  // namespace grangas

@@ -1,10 +1,11 @@
-// cli/out_dir.hpp — run directories for the commands that make one (run, dsmc): the default
-// name, and the refusal of a directory that already holds a run (bad input, exit 2).
+// run/out_dir.hpp — the run-directory policy of everything that makes one (`grangas run`,
+// `grangas dsmc`, grangas.run from Python): the default name, and the refusal of a directory
+// that already holds a run (bad input, exit 2).
 #pragma once
 #include <string>
 #include <string_view>
 
-namespace grangas::cli {
+namespace grangas {
 
 // ./grangas-out/<prefix><YYYYmmdd-HHMMSS>, with -2, -3, ... if that second is taken.
 std::string default_out_dir(std::string_view prefix = "");
@@ -17,4 +18,4 @@ bool is_prepared_dir(const std::string& dir, const std::string& config_path);
 // adds "or continue it with 'grangas run --resume DIR'" to the message.
 void check_out_dir(const std::string& dir, bool resume_hint);
 
-}  // namespace grangas::cli
+}  // namespace grangas
