@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "io/protocol.hpp"
 #include "theory/enskog.hpp"
 #include "theory/hcs.hpp"
 #include "theory/sonine_a3.hpp"

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "core/wall_clock.hpp"
+#include "io/protocol.hpp"
 #include "engine/initial_state.hpp"
 
 namespace grangas::dsmc {

@@ -9,6 +9,7 @@
 
 #include "dsmc/simulate.hpp"
 #include "io/build_info.hpp"
+#include "io/protocol.hpp"
 #include "measure/blocking.hpp"
 #include "theory/hcs.hpp"
 #include "theory/report.hpp"

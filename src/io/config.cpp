@@ -18,6 +18,7 @@
 
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
+#include "io/protocol.hpp"
 #include "io/config_reader.hpp"
 #include "io/config_schema.hpp"
 #include "io/config_tables.hpp"

@@ -97,11 +97,6 @@ struct Config {
   bool operator==(const Config&) const = default;
 };
 
-// What a run does (run.protocol, checked by the schema): the paper's steady state, or free
-// cooling (docs/cooling.md). Code asks protocol_of() rather than comparing the string.
-enum class Protocol { Steady, Cooling };
-Protocol protocol_of(const Config& c);
-
 // Parses TOML text (may be empty: all defaults), then applies overrides of the
 // form "table.key=value" in order. Throws InputError on any bad key or value.
 Config parse_config(const std::string& toml_text, const std::vector<std::string>& overrides = {});

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/errors.hpp"
+#include "io/protocol.hpp"
 #include "run/replica.hpp"
 
 namespace grangas {

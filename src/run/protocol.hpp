@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/config.hpp"
+#include "io/protocol.hpp"
 #include "run/checkpoint.hpp"
 #include "run/plan.hpp"
 #include "run/pool.hpp"
