@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
 #include "io/config_schema.hpp"
+#include "io/protocol.hpp"
 #include "io/initial_state_file.hpp"
 #include "run/memory_estimate.hpp"
 #include "run/plan.hpp"
@@ -169,7 +170,7 @@ namespace {
 // The steady protocol measures a stationary state: something must balance the collisions'
 // dissipation (forcing at e < 1), and nothing may heat a gas that cannot dissipate (e = 1).
 void check_steady(const Config& c, const RunPlan& p) {
-  if (c.run.protocol != "steady") return;
+  if (protocol_of(c) != Protocol::Steady) return;
   const double e = c.system.restitution;
   if (e < 1 && c.forcing.kind == "none")
     throw InputError(fmt::format(
