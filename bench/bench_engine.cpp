@@ -89,7 +89,10 @@ void run_case(benchmark::State& state, Case c) {
   p.collapse_window = 1e-6 * 1048576.0 * tau / (5.0 * c.n);  // as the run driver sets it
   if (c.heated)
     p.forcing = WhiteNoiseParams{(1.0 - c.e * c.e) * omega / 6.0, 0.1 * tau, c.n & ~1u, 12345};
-  p.reorder_interval = 2.0 * tau;  // as the run driver sets it (src/run/plan.cpp)
+  if (c.heated)  // the re-sort schedule as the run driver sets it (src/run/plan.cpp)
+    p.reorder_interval = 2.0 * tau;
+  else
+    p.reorder_collisions = c.n;
   p.threads = c.threads;
 
   const double rss0 = status_bytes("VmRSS");

@@ -92,6 +92,7 @@ void Engine::setup() {
   if (p_.forcing) forcing_.emplace(*p_.forcing, n_);
   // TC memory: absolute times, kept across advance_to() calls (the engine state carries it).
   last_collision_.assign(p_.tc_time > 0 ? n_ : 0, -EventTree::kNever);
+  segment_limit_ = p_.reorder_collisions > 0 ? p_.reorder_collisions : ~uint64_t(0);
   pool_ = std::make_unique<WorkerPool>(p_.threads);
   if (forcing_ && forcing_->global() && pool_->size() > 1)
     ahead_ = std::make_unique<KickAhead>(*forcing_);
@@ -124,6 +125,7 @@ bool Engine::advance_to(double t, const Interrupt& interrupt) {
     if (!(mix_ ? run_events<true>(interrupt) : run_events<false>(interrupt))) return false;
     sync_all(stop_);
     in_segment_ = false;
+    segment_collisions_ = 0;
     if (stop_ >= t) return true;
   }
 }
@@ -165,6 +167,10 @@ bool Engine::run_events(const Interrupt& interrupt) {
         const uint32_t j = e.partner;
         if (ev_[j].stamp == e.partner_stamp) {
           collide<kMix>(i, j, t);
+          if (++segment_collisions_ == segment_limit_) {  // the segment ends here (engine.hpp)
+            stop_ = t;
+            return true;
+          }
         } else {  // the partner changed course since: predict again (lazy invalidation)
           ++stats_.stale_events;
           if (listed_)

@@ -68,9 +68,14 @@ struct EngineParams {
   double list_skin = 0.3;
   double list_headroom = 1.1;
   uint32_t reorder_every = 16;  // rebuilds between spatial reorderings of the arrays
-  // Without global kicks the arrays lose their spatial order as particles diffuse: also
-  // re-synchronise and re-sort at every multiple of this time (0 = only at advance_to).
-  // Multiples of a fixed time, so a resumed run re-sorts at the same moments.
+  // Without global kicks the arrays lose their spatial order as particles diffuse, so a
+  // segment (re-synchronise, re-sort, re-predict: O(N)) also ends after this many collisions
+  // of its own (0 = only at advance_to's targets). Counted in collisions, so its cost per
+  // collision stays the same however the temperature changes (free cooling); the count is
+  // part of the state, so a resumed run re-sorts after the same collisions.
+  uint64_t reorder_collisions = 0;
+  // With forcing (kicks at fixed times that hold T steady): a segment also ends at every
+  // multiple of this time (0 = off), the same moments for a resumed run.
   double reorder_interval = 0;
   // Events between two calls of advance_to()'s interrupt predicate (a power of two; it is
   // also called after every kick event, whose cost grows with N_k).
@@ -308,6 +313,8 @@ class Engine {
   uint64_t events_ = 0;
   uint64_t collisions_in_window_ = 0;  // collapse detector: collisions only, never kicks
   uint32_t rebuilds_since_reorder_ = 0;
+  uint64_t segment_collisions_ = 0;  // collisions since the segment began (reorder_collisions)
+  uint64_t segment_limit_ = 0;       // reorder_collisions, or never
   double collapse_t0_ = 0;
   bool in_segment_ = false;  // advance_to() was interrupted inside a segment towards target_
   double target_ = 0, segment_t0_ = 0;

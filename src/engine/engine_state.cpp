@@ -25,7 +25,9 @@ constexpr uint32_t kMagic = 0x474E4553;  // "SENG"
 // Version 3 adds the near-pair lists of an interval run on them (and their wider cells).
 // Version 4 adds the species: K, each species' diameter and mass, each particle's species
 // (K = 0: monodisperse, no per-particle field) and the lists' reach beyond contact.
-constexpr uint32_t kVersion = 4;
+// Version 5 adds, last, the segment's collision count (EngineParams::reorder_collisions); a
+// state of an older version counts its segment's collisions from the resume.
+constexpr uint32_t kVersion = 5;
 
 template <class W>
 void put_stats(W& w, const EngineStats& s) {
@@ -124,6 +126,7 @@ void Engine::write_state(W& w) const {
     for (uint32_t v : near_.offsets()) w.u32(v);
     for (uint32_t v : near_.entries()) w.u32(v);
   }
+  w.u64(segment_collisions_);  // v5
 }
 
 Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.restitution) {
@@ -233,6 +236,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     for (uint32_t& h : heads) h = r.u32("cell lists");
     if (!grid_.restore(heads, part_.data(), n_)) bad("cell lists inconsistent");
     if (listed_) read_lists(r, version);
+    if (version >= 5) segment_collisions_ = r.u64("segment collisions");
+    if (segment_collisions_ >= segment_limit_ || (!in_segment_ && segment_collisions_ != 0))
+      bad("segment collisions out of range");
     if (r.left() != 0) bad("bytes after the end");
     if (forcing_) forcing_->set_strength(strength);
     if (in_segment_) {  // as rebuild() and schedule() leave them

@@ -408,8 +408,8 @@ void Engine::rebuild() {
                       uint32_t(uint64_t(pairs) * (c + 1) / chunks), calendar_leaves());
   });
   tree_.build_upper();
-  // Without global kicks a batch comes only at the start of a segment (every reorder interval,
-  // ~10^6 events apart at the paper's N): its copy is not worth its 52 B/particle in between.
+  // Without global kicks a batch comes only at the start of a segment (after N collisions or
+  // 2 tau, ~10^6 events at the paper's N): its copy is not worth its 52 B/particle in between.
   if (!(forcing_ && forcing_->global())) batch_.release();
   ++stats_.rebuilds;
   ++rebuilds_since_reorder_;

@@ -57,8 +57,13 @@ EngineParams engine_params(const RunPlan& plan, const Config& c) {
   // 2^20 collisions normally span ~2^21 tau / N (N/2 per tau), more than 2^20 tau / (5 N); a
   // millionth of that is collapse. Kicks do not count (engine.cpp).
   e.collapse_window = 1e-6 * 1048576.0 * plan.collision_time / (5.0 * plan.n);
-  // Keep the arrays in spatial order when no global kick re-sorts them (engine.hpp).
-  e.reorder_interval = 2.0 * plan.collision_time;
+  // Keep the arrays in spatial order between global kicks' re-sorts (engine.hpp): with forcing
+  // every 2 mean collision times (T is held steady); without, every N collisions (what 2 tau
+  // holds at a steady T), however fast the gas cools.
+  if (plan.forced)
+    e.reorder_interval = 2.0 * plan.collision_time;
+  else
+    e.reorder_collisions = uint64_t(plan.n);
   if (plan.forced)
     e.forcing = WhiteNoiseParams{plan.strength, plan.kick_interval, plan.kicked, c.run.seed};
   return e;

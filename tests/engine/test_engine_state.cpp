@@ -20,6 +20,7 @@ struct StateCase {
   uint32_t n = 300, kicked = 300;
   bool forced = true;
   double reorder_interval = 0;
+  uint64_t reorder_collisions = 0;
   double e = 0.6;
   double interval = 0.02;  // between kicks when all are kicked
   double headroom = 1.1;   // EngineParams::list_headroom
@@ -34,6 +35,7 @@ EngineParams params(const StateCase& c) {
   p.guard_speed = 1e-8;
   p.collapse_window = 1e-12;
   p.reorder_interval = c.reorder_interval;
+  p.reorder_collisions = c.reorder_collisions;
   p.interrupt_every = 32;
   if (c.forced) p.forcing = WhiteNoiseParams{0.3, c.interval * c.kicked / c.n, c.kicked, 5};
   p.list_headroom = c.headroom;
@@ -112,6 +114,11 @@ TEST(EngineState, InterruptedFewKicksBitForBit) {
 }
 TEST(EngineState, InterruptedUnforcedWithReorderingBitForBit) {
   check_interrupted_equals_uninterrupted({.forced = false, .reorder_interval = 0.3, .e = 0.95});
+}
+// Segments of 250 collisions (the driver's schedule without forcing): the count within the
+// segment is state, so an engine resumed mid-segment re-sorts after the same collision.
+TEST(EngineState, InterruptedUnforcedWithCollisionSegmentsBitForBit) {
+  check_interrupted_equals_uninterrupted({.forced = false, .reorder_collisions = 250, .e = 0.95});
 }
 
 // A fresh engine, never advanced, is a state too: its bytes restore (they had no cell lists,
@@ -241,25 +248,49 @@ TEST(EngineState, Version2StateResumesWithoutLists) {
   a.advance_to(1.0);
   Engine b(old_p, pos, vel);
   ASSERT_FALSE(b.advance_to(1.0, [n = 0]() mutable { return ++n == 40; }));
-  const std::string v4 = b.save_state();
+  const std::string v5 = b.save_state();
   // u32 magic, version, N, M | f64 skin, headroom | u32 K | 8 f64, 3 u64, u32 | in-segment |
-  // listed
-  std::string v2 = v4.substr(0, 4) + std::string("\x02\0\0\0", 4) + v4.substr(8, 8) +
-                   v4.substr(36, 96) + v4.substr(136);
-  ASSERT_EQ(v4.substr(4, 4), std::string("\x04\0\0\0", 4));
-  ASSERT_EQ(v4.substr(32, 4), std::string("\0\0\0\0", 4));  // K = 0
+  // listed ... | u64 segment collisions (v5, last)
+  std::string v2 = v5.substr(0, 4) + std::string("\x02\0\0\0", 4) + v5.substr(8, 8) +
+                   v5.substr(36, 96) + v5.substr(136, v5.size() - 136 - 8);
+  ASSERT_EQ(v5.substr(4, 4), std::string("\x05\0\0\0", 4));
+  ASSERT_EQ(v5.substr(32, 4), std::string("\0\0\0\0", 4));  // K = 0
   const EngineParams new_p = params(c);  // the default skin: cells of another width
   ASSERT_GT(new_p.list_skin, 0);
   Engine r(new_p, v2);
   EXPECT_FALSE(r.advance_to(1.0, [n = 0]() mutable { return ++n == 30; }));
-  Engine r3(new_p, r.save_state());  // the version-4 state of a version-2 run
-  EXPECT_TRUE(r3.advance_to(1.0));
-  EXPECT_EQ(r3.save_state(), a.save_state());
-  EXPECT_GT(r3.stats().cell_crossings, 0u);  // on cells, as the run that wrote it
+  Engine r4(new_p, r.save_state());  // the version-5 state of a version-2 run
+  EXPECT_TRUE(r4.advance_to(1.0));
+  EXPECT_EQ(r4.save_state(), a.save_state());
+  EXPECT_GT(r4.stats().cell_crossings, 0u);  // on cells, as the run that wrote it
+}
+
+// A version-4 state (before the segment's collision count) taken mid-segment resumes; its
+// segment counts its collisions from the resume on, so it ends at most K collisions later,
+// and the run continues on the collision schedule. Made from a version-5 state by cutting
+// the count off.
+TEST(EngineState, Version4StateResumesItsSegment) {
+  const StateCase c{.forced = false, .reorder_collisions = 400, .e = 0.9};
+  const EngineParams p = params(c);
+  Engine b(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  ASSERT_FALSE(b.advance_to(6.0, [n = 0]() mutable { return ++n == 20; }));
+  const uint64_t done = b.stats().collisions, batches = b.stats().rebuilds;
+  ASSERT_GT(done % 400, 0u);  // mid-segment, with collisions counted in it
+  const std::string v5 = b.save_state();
+  std::string v4 = v5.substr(0, v5.size() - 8);
+  v4.replace(4, 4, std::string("\x04\0\0\0", 4));
+  Engine r(p, v4);
+  ASSERT_TRUE(r.advance_to(6.0));
+  const uint64_t after = r.stats().collisions - done;
+  ASSERT_GT(after, 800u);
+  // The resumed segment ends 400 collisions after the resume, then one per 400 collisions.
+  EXPECT_EQ(r.stats().rebuilds - batches, after / 400);
+  EXPECT_EQ(r.save_state().substr(4, 4), std::string("\x05\0\0\0", 4));
 }
 
 // A version-3 state (written before species: no species count) of a monodisperse run saved
-// mid-interval resumes bit for bit. Made from the version-4 state by cutting out K = 0.
+// mid-interval resumes bit for bit. Made from the version-5 state by cutting out K = 0 and
+// the segment count.
 TEST(EngineState, Version3StateResumes) {
   StateCase c{.interval = 0.01};
   EngineParams p = params(c);
@@ -270,10 +301,10 @@ TEST(EngineState, Version3StateResumes) {
   a.advance_to(1.0);
   Engine b(p, pos, vel);
   ASSERT_FALSE(b.advance_to(1.0, [n = 0]() mutable { return ++n == 40; }));
-  const std::string v4 = b.save_state();
-  ASSERT_EQ(v4.substr(128, 8), std::string("\x01\0\0\0\0\0\0\0", 8)) << "listed";
-  const std::string v3 =
-      v4.substr(0, 4) + std::string("\x03\0\0\0", 4) + v4.substr(8, 24) + v4.substr(36);
+  const std::string v5 = b.save_state();
+  ASSERT_EQ(v5.substr(128, 8), std::string("\x01\0\0\0\0\0\0\0", 8)) << "listed";
+  const std::string v3 = v5.substr(0, 4) + std::string("\x03\0\0\0", 4) + v5.substr(8, 24) +
+                         v5.substr(36, v5.size() - 36 - 8);
   Engine r(p, v3);
   EXPECT_TRUE(r.advance_to(1.0));
   EXPECT_EQ(r.save_state(), a.save_state());

@@ -14,3 +14,5 @@ grangas_add_test(test_cooling_instability SOURCES test_cooling_instability.cpp L
 # The long HCS validations (minutes; docs/cooling.md): ctest -L long -R CoolingLong
 grangas_add_test(test_cooling_long SOURCES test_cooling_long.cpp LIBS grangas_run grangas_dsmc
                  LABELS long)
+# The re-sort schedule in collisions, not time, as the temperature falls (counts: a second).
+grangas_add_test(test_reorder_schedule SOURCES test_reorder_schedule.cpp LIBS grangas_run)
