@@ -108,7 +108,10 @@ void run_case(benchmark::State& state, Case c) {
     for (uint32_t k = 0; k < c.n; ++k) species.push_back(uint8_t(k % 2));
     for (uint32_t k = 0; k < c.n; ++k) mass.push_back(k % 2 ? 8.0 : 1.0);
   }
-  p.reorder_interval = 2.0 * tau;  // as the run driver sets it (src/run/plan.cpp)
+  if (c.heated)  // the re-sort schedule as the run driver sets it (src/run/plan.cpp)
+    p.reorder_interval = 2.0 * tau;
+  else
+    p.reorder_collisions = c.n;
   p.threads = c.threads;
 
   const double rss0 = status_bytes("VmRSS");
