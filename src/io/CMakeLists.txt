@@ -11,6 +11,7 @@ set(GRANGAS_IO_SOURCES
   config_tables.cpp
   config_toml.cpp
   error_text.cpp
+  particle_check.cpp
   progress.cpp
   run_dir_lock.cpp
 )

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -143,6 +144,18 @@ Snapshot H5mdReader::read(std::size_t frame) const {
   Snapshot snap;
   snap.time = m.time[frame];
   snap.box_length = m.box_length;
+  // Time-dependent edges: every frame's box must be frame 0's (a fixed cube, the file's L).
+  const std::string edges = m.group + "/box/edges/value";
+  if (exists(m.loc(), edges)) {
+    std::vector<double> e = read_row_f64(m.loc(), edges, frame);
+    if (e.size() == 9) e = {e[0], e[4], e[8]};
+    if (e.size() != 3 || !(e[0] == m.box_length && e[1] == m.box_length && e[2] == m.box_length))
+      m.fail("frame " + std::to_string(frame) + " has box edges (" +
+             (e.empty() ? std::string() : std::to_string(e[0])) + ", ...), not frame 0's cube of " +
+             std::to_string(m.box_length));
+  }
+  if (!std::isfinite(snap.time))
+    m.fail("frame " + std::to_string(frame) + " has a time that is not finite");
   snap.id = m.ids;
   for (auto [name, out] :
        {std::pair{"/position/value", &snap.pos}, {"/velocity/value", &snap.vel}}) {
@@ -166,7 +179,10 @@ Snapshot H5mdReader::read_engine_order(std::size_t frame) const {
   snap.id.resize(m.n);
   snap.pos.resize(m.n);
   snap.vel.resize(m.n);
+  std::vector<char> seen(m.n, 0);  // each row once: a repeated id would measure a particle twice
   for (std::size_t j = 0; j < m.n; ++j) {
+    if (!(order[j] >= 0 && order[j] <= double(UINT32_MAX) && order[j] == std::floor(order[j])))
+      m.fail("engine_order holds " + std::to_string(order[j]) + ", not an id");
     const auto id = uint32_t(order[j]);
     // Row of `id` in the id-sorted arrays: the id itself when ids are 0..N-1.
     std::size_t row = id;
@@ -175,6 +191,10 @@ Snapshot H5mdReader::read_engine_order(std::size_t frame) const {
       if (it == m.ids.end() || *it != id) m.fail("engine_order names an unknown id");
       row = std::size_t(it - m.ids.begin());
     }
+    if (seen[row])
+      m.fail("engine_order of frame " + std::to_string(frame) + " names id " + std::to_string(id) +
+             " twice");
+    seen[row] = 1;
     snap.id[j] = id;
     snap.pos[j] = sorted.pos[row];
     snap.vel[j] = sorted.vel[row];

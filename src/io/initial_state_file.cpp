@@ -15,6 +15,7 @@
 #include "core/errors.hpp"
 #include "io/error_text.hpp"
 #include "io/h5md.hpp"
+#include "io/particle_check.hpp"
 
 namespace grangas {
 
@@ -188,29 +189,9 @@ InitialState read_xyz(const std::string& path, long long frame) {
 }
 
 void check_state(InitialState& s) {
-  const std::size_t n = s.pos.size();
-  if (n < 2) fail(s.path, fmt::format("holds {} particles (at least 2)", n));
-  const double l = s.box_length;
-  if (!(std::isfinite(l) && l >= 3.0))
-    fail(s.path, fmt::format("box length {} is below 3 particle diameters", l));
-  for (std::size_t i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(s.pos[i][k]) || !std::isfinite(s.vel[i][k]))
-        fail(s.path, fmt::format("particle {} has a non-finite position or velocity", i));
-      double& x = s.pos[i][k];
-      if (x < 0 || x >= l) {
-        x -= l * std::floor(x / l);
-        if (x >= l) x = 0;
-      }
-    }
-  }
-  const double nu = double(n) * M_PI / (6.0 * l * l * l);
-  if (!(nu <= 0.74048048969306104))
-    fail(s.path,
-         fmt::format("{} spheres do not fit a box of side {} (volume fraction {:.4g})", n, l, nu));
-  if (const auto o = find_overlap(s.pos, l, 1.0 - 1e-9))
-    fail(s.path, fmt::format("particles {} and {} overlap: distance {:.12g} < sigma = 1 (frame {})",
-                             o->a, o->b, o->distance, s.frame));
+  // The one check of handed-in particles (io/particle_check.hpp); this file's are wrapped.
+  if (const auto problem = particle_problem(s.pos, s.vel, s.box_length, {.wrap = true}))
+    fail(s.path, fmt::format("{} (frame {})", *problem, s.frame));
 }
 
 }  // namespace
@@ -254,46 +235,6 @@ InitialState read_initial_state(const std::string& spec) {
   InitialState s = hdf5 ? read_h5md(sp.path, sp.frame) : read_xyz(sp.path, sp.frame);
   check_state(s);
   return s;
-}
-
-std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box_length,
-                                        double min_distance) {
-  const double l = box_length;
-  const int m = std::max(3, int(std::floor(l / std::max(1.0, min_distance))));
-  const double w = l / m;
-  auto cell_of = [&](double x) { return std::min(m - 1, std::max(0, int(x / w))); };
-  // Counting sort of the particles by cell.
-  std::vector<uint32_t> start(std::size_t(m) * m * m + 1, 0), order(pos.size());
-  std::vector<uint32_t> cell(pos.size());
-  for (std::size_t i = 0; i < pos.size(); ++i) {
-    cell[i] = uint32_t((cell_of(pos[i].x) * m + cell_of(pos[i].y)) * m + cell_of(pos[i].z));
-    ++start[cell[i] + 1];
-  }
-  for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-  std::vector<uint32_t> fill(start.begin(), start.end() - 1);
-  for (std::size_t i = 0; i < pos.size(); ++i) order[fill[cell[i]]++] = uint32_t(i);
-  std::optional<OverlapPair> best;
-  double best2 = min_distance * min_distance;
-  for (std::size_t i = 0; i < pos.size(); ++i) {
-    const int cx = int(cell[i]) / (m * m), cy = (int(cell[i]) / m) % m, cz = int(cell[i]) % m;
-    for (int dx = -1; dx <= 1; ++dx)
-      for (int dy = -1; dy <= 1; ++dy)
-        for (int dz = -1; dz <= 1; ++dz) {
-          const int c = (((cx + dx + m) % m) * m + (cy + dy + m) % m) * m + (cz + dz + m) % m;
-          for (uint32_t q = start[c]; q < start[c + 1]; ++q) {
-            const uint32_t j = order[q];
-            if (j <= i) continue;
-            Vec3 d = pos[j] - pos[i];
-            for (int k = 0; k < 3; ++k) d[k] -= l * std::round(d[k] / l);
-            const double r2 = norm2(d);
-            if (r2 < best2) {
-              best2 = r2;
-              best = OverlapPair{i, j, std::sqrt(r2)};
-            }
-          }
-        }
-  }
-  return best;
 }
 
 }  // namespace grangas

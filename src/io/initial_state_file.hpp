@@ -1,9 +1,10 @@
 // io/initial_state_file.hpp — a run's starting state read from a file (`system.initial =
 // "FILE[:FRAME]"`): one frame of an H5MD trajectory (trajectory.h5, final.h5; default the last
 // frame) or of an extended-XYZ file (Lattice + Properties with pos and velo, as grangas and ASE
-// write it), checked so that the engine can start from it: a cubic periodic box, finite numbers,
-// N >= 2 and no two spheres closer than sigma (O(N) with a cell grid; the pair and its distance
-// are named). Every failure is an InputError of one line naming the file.
+// write it), checked so that the engine can start from it (io/particle_check.hpp): a cubic
+// periodic box, finite numbers, N >= 2 and no two spheres closer than sigma (O(N) with a cell
+// grid; the pair and its distance are named). Every failure is an InputError of one line naming the
+// file.
 #pragma once
 #include <cstddef>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "core/vec3.hpp"
+#include "io/particle_check.hpp"  // find_overlap, the shared checks
 
 namespace grangas {
 
@@ -33,14 +35,5 @@ InitialSpec parse_initial_spec(const std::string& spec);
 // Reads and checks the frame. Positions outside [0, L) are wrapped into the box (a file that is
 // already wrapped is read bit for bit).
 InitialState read_initial_state(const std::string& spec);
-
-// The closest pair closer than `min_distance` under the minimum image (O(N), cells of side >= 1;
-// needs box_length >= 3), or nullopt. `a < b` are indices into pos.
-struct OverlapPair {
-  std::size_t a = 0, b = 0;
-  double distance = 0;
-};
-std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box_length,
-                                        double min_distance);
 
 }  // namespace grangas

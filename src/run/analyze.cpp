@@ -1,6 +1,6 @@
 // run/analyze.cpp — analyze_run: a finished run re-measured from its trajectories (see
 // run/analyze.hpp). Every check runs before the output directory is created or locked, so a
-// refused analysis writes nothing.
+// refused analysis writes nothing; every frame passes the checks of system.initial first.
 #include "run/analyze.hpp"
 
 #include <fmt/format.h>
@@ -14,6 +14,7 @@
 #include "io/config.hpp"
 #include "io/config_json.hpp"
 #include "io/h5md.hpp"
+#include "io/particle_check.hpp"
 #include "io/progress.hpp"
 #include "io/results_h5.hpp"
 #include "io/run_dir_lock.hpp"
@@ -157,11 +158,19 @@ AnalyzeResult analyze_run(const fs::path& dir, const AnalyzeOptions& options) {
   std::size_t done = 0;
   for (std::size_t t = 0; t < readers.size(); ++t) {
     for (std::size_t k = 0; k < readers[t].frames(); ++k) {
+      Snapshot frame;
       try {
-        sampler.add(readers[t].read_engine_order(k));  // the run's summation order: its numbers
+        frame = readers[t].read_engine_order(k);  // the run's summation order: its numbers
       } catch (const std::runtime_error& e) {
         throw damaged(trajs[t], e);
       }
+      // The checks of system.initial (io/particle_check.hpp), on every frame: a damaged frame
+      // is refused, never measured. Frames hold the engine's wrapped positions.
+      if (const auto problem =
+              particle_problem(frame.pos, frame.vel, frame.box_length, {.wrap = false}, &frame.id))
+        throw InputError(
+            fmt::format("trajectory '{}' frame {}: {}", trajs[t].string(), k, *problem));
+      sampler.add(std::move(frame));
       ++done;
       bar.update(double(done), fmt::format("frame {}/{}", done, result.frames));
     }

@@ -9,11 +9,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "core/errors.hpp"
@@ -191,6 +194,62 @@ TEST_F(Analyze, ExplainsAMissingTrajectory) {
   EXPECT_EQ(grangas({"analyze", (dir_ / "nowhere").string()}, &err), 2);
   EXPECT_NE(err.find("not a directory"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(run_ / "analysis"));
+}
+
+// Element `index` of dataset `name` in `file` set to `value` (in place, through HDF5).
+void poke(const fs::path& file, const std::string& name, std::size_t index, double value) {
+  const hid_t f = H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, name.c_str(), H5P_DEFAULT);
+  ASSERT_GE(d, 0) << name;
+  const hid_t space = H5Dget_space(d);
+  std::vector<double> all(std::size_t(H5Sget_simple_extent_npoints(space)));
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data()), 0);
+  all.at(index) = value;
+  ASSERT_GE(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, all.data()), 0);
+  H5Sclose(space);
+  H5Dclose(d);
+  H5Fclose(f);
+}
+
+// A damaged frame is refused with the checks of system.initial, never measured: a NaN
+// position, a NaN box edge of a later frame, an id twice in engine_order, two overlapping
+// spheres, a position outside the box (exit 2, one line naming the trajectory and the frame,
+// nothing written). They were measured before, with changed results.
+TEST_F(Analyze, RefusesDamagedFrames) {
+  const fs::path traj = run_ / "trajectory.h5";
+  const std::string good = slurp(traj);
+  const auto n = std::size_t(config_.system.n_particles);
+  const double L = config_.system.box_length;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::string pos = "particles/all/position/value", box = "particles/all/box/edges/value",
+                    order = "particles/all/engine_order/value";
+  // position/value is [frame][id][xyz]; box edges [frame][3 x 3]; engine_order [frame][row].
+  const std::vector<std::tuple<std::string, std::string, std::size_t, double, std::string>> cases =
+      {{"NaN position", pos, (2 * n + 5) * 3, nan, "frame 2: particle 5 has position (nan"},
+       {"NaN box edge", box, 1 * 9 + 4, nan, "box edges"},
+       {"id twice", order, 1 * n + 1, double(frames_[1].id[0]), "twice"},
+       {"overlap", pos, (3 * n + 7) * 3, 0.0, "overlap"},
+       {"outside", pos, (0 * n + 9) * 3 + 2, L + 0.5, "outside the box"}};
+  for (const auto& [what, name, index, value, says] : cases) {
+    std::ofstream(traj, std::ios::binary) << good;
+    if (what == "overlap") {  // particle 7 onto particle 8, a quarter diameter apart
+      const Snapshot byid = test::sorted_by_id(frames_[3]);
+      for (int k = 0; k < 3; ++k)
+        poke(traj, pos, (3 * n + 7) * 3 + k,
+             k == 0 ? std::fmod(byid.pos[8][0] + 0.25, L) : byid.pos[8][k]);
+    } else {
+      poke(traj, name, index, value);
+    }
+    std::string err;
+    EXPECT_EQ(grangas({"analyze", run_.string()}, &err), 2) << what;
+    EXPECT_NE(err.find("trajectory.h5"), std::string::npos) << what << ": " << err;
+    EXPECT_NE(err.find(says), std::string::npos) << what << ": " << err;
+    EXPECT_EQ(err.find('\n'), err.size() - 1) << what << ": " << err;
+    EXPECT_FALSE(fs::exists(run_ / "analysis")) << what;
+  }
+  std::ofstream(traj, std::ios::binary) << good;
+  EXPECT_EQ(grangas({"analyze", run_.string(), "-q"}), 0);
 }
 
 TEST_F(Analyze, TheLibraryCallWritesWhatTheCommandWrites) {
