@@ -176,6 +176,17 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     if (in_segment_ && !(std::isfinite(segment_t0_) && segment_t0_ <= t_now_ && t_now_ <= stop_ &&
                          stop_ <= target_ && std::isfinite(target_)))
       bad("segment times out of order");
+    // The collapse window opened inside this segment (canonicalize() opens it at its start).
+    if (in_segment_ && !(collapse_t0_ >= segment_t0_ && collapse_t0_ <= t_now_))
+      bad("collapse window out of range");
+    for (double tc : last_collision_)
+      if (!(tc <= t_now_ || tc == -EventTree::kNever)) bad("TC memory out of range");
+    // Pending events lie between now and the horizon (predictions beyond it are kNever):
+    // the calendar's minimum is now, and nothing is predicted into the past.
+    const double horizon = forcing_ && forcing_->global() ? std::min(stop_, next_kick_) : stop_;
+    auto pending = [&](double x) {
+      return x == EventTree::kNever || (x >= t_now_ && x <= horizon);
+    };
     const double w = grid_.width(), slop = 1e-6 * w;
     std::vector<uint8_t> seen(n_, 0);
     for (uint32_t k = 0; k < n_; ++k) {
@@ -213,7 +224,8 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
       // Between segments every particle is at time(); inside one, at its last event.
       const bool t_ok = in_segment_ ? segment_t0_ <= a.t && a.t <= t_now_ : a.t == t_now_;
       if (!t_ok || e.partner >= n_ || axis > 2 || (dir != 1 && dir != -1) || std::isnan(e.t_coll) ||
-          std::isnan(e.t_cross) || a.cell >> 30 || (listed_ && e.t_cross != EventTree::kNever))
+          std::isnan(e.t_cross) || a.cell >> 30 || (listed_ && e.t_cross != EventTree::kNever) ||
+          (in_segment_ && !(pending(e.t_coll) && pending(e.t_cross))))
         bad("particle or event out of range");
       // Every crossing before now has been processed, so brought to now a particle is
       // inside its cell (up to round-off): else its crossings would never bring it home.
@@ -227,6 +239,10 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
       e.cross_axis = uint8_t(axis);
       e.cross_dir = int8_t(dir);
     }
+    // The running total is the particles' energy up to its round-off (it is re-summed at
+    // every segment start and kick): a damaged total would let a damaged speed pass above.
+    const double ke = kinetic_energy();
+    if (!(std::abs(ke_ - ke) <= 1e-6 * ke + 1e-300)) bad("kinetic energy is not the particles'");
     const uint32_t cells = m * m * m;
     if (r.left() / 4 < cells) bad("truncated cell lists");
     std::vector<uint32_t> heads(cells);
@@ -235,8 +251,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     if (listed_) read_lists(r, version);
     if (r.left() != 0) bad("bytes after the end");
     if (forcing_) forcing_->set_strength(strength);
-    if (in_segment_) {  // as rebuild() and schedule() leave them
-      horizon_ = forcing_ && forcing_->global() ? std::min(stop_, next_kick_) : stop_;
+    watch_t0_ = t_now_;  // the watchdog looks from here (engine.cpp: not state)
+    if (in_segment_) {   // as rebuild() and schedule() leave them
+      horizon_ = horizon;
       build_calendar();
     }
   } catch (const codec::DecodeError& e) {

@@ -1,5 +1,5 @@
 add_library(grangas_run run.cpp plan.cpp plan_checks.cpp memory_estimate.cpp equilibrate.cpp summary.cpp replica.cpp checkpoint.cpp
-                        checkpoint_checks.cpp replica_seed.cpp
+                        checkpoint_checks.cpp checkpoint_checks_counters.cpp replica_seed.cpp
                         pool.cpp stop.cpp start_state.cpp cooling.cpp cooling_report.cpp
                         cooling_state.cpp cooling_ensemble.cpp cooling_replica.cpp
                         extend.cpp thermo_results.cpp analyze.cpp)

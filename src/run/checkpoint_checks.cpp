@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "io/error_text.hpp"
+#include "io/particle_check.hpp"
 #include "measure/sampler.hpp"
 #include "run/replica.hpp"
 
@@ -20,10 +21,6 @@ namespace {
 // Error lines quote at most ~80 characters of an offending value (io/error_text.hpp).
 std::string quote(const std::string& s) {
   return quote_value(s);
-}
-
-bool finite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
 bool stats_ok(const EngineStats& s) {
@@ -42,39 +39,16 @@ bool not_before(const EngineStats& later, const EngineStats& earlier) {
          later.ke_integral >= earlier.ke_integral;
 }
 
-// Smallest pair distance below `limit`, found on a cell grid of cells >= 1 wide (spheres of
-// diameter 1 overlap only within neighbouring cells): O(N). Returns limit if none is closer.
-double closest_pair_below(const std::vector<Vec3>& pos, double l, double limit) {
-  // Cells at least 1 wide, about 8 per particle at most (a dilute gas needs no fine grid).
-  const double cap = 2.0 * std::cbrt(double(pos.size())) + 3.0;
-  const auto m = uint32_t(std::clamp(std::floor(l), 1.0, std::min(cap, 1023.0)));
-  const double w = l / m;
-  const size_t cells = size_t(m) * m * m;
-  std::vector<uint32_t> head(cells, UINT32_MAX), next(pos.size(), UINT32_MAX);
-  auto cell = [&](double x) { return std::min(m - 1, uint32_t(std::max(0.0, x / w))); };
-  for (uint32_t i = 0; i < pos.size(); ++i) {
-    const size_t c = cell(pos[i].x) + m * (cell(pos[i].y) + size_t(m) * cell(pos[i].z));
-    next[i] = head[c];
-    head[c] = i;
-  }
-  double best = limit;
-  const int reach = m >= 3 ? 1 : 0;  // m < 3: every particle is in one cell per axis anyway
-  for (uint32_t i = 0; i < pos.size(); ++i) {
-    const int cx = int(cell(pos[i].x)), cy = int(cell(pos[i].y)), cz = int(cell(pos[i].z));
-    for (int dz = -reach; dz <= reach; ++dz)
-      for (int dy = -reach; dy <= reach; ++dy)
-        for (int dx = -reach; dx <= reach; ++dx) {
-          auto wrap = [&](int c) { return uint32_t((c + int(m)) % int(m)); };
-          const size_t c = wrap(cx + dx) + m * (wrap(cy + dy) + size_t(m) * wrap(cz + dz));
-          for (uint32_t j = head[c]; j != UINT32_MAX; j = next[j]) {
-            if (j <= i) continue;
-            Vec3 d = pos[j] - pos[i];
-            for (int k = 0; k < 3; ++k) d[k] -= l * std::round(d[k] / l);  // minimum image
-            best = std::min(best, norm(d));
-          }
-        }
-  }
-  return best;
+// The engine state's own counters are those recorded beside it (both taken at one moment).
+bool same_stats(const EngineStats& a, const EngineStats& b) {
+  return a.collisions == b.collisions && a.guarded_collisions == b.guarded_collisions &&
+         a.cell_crossings == b.cell_crossings && a.stale_events == b.stale_events &&
+         a.tc_elastic == b.tc_elastic && a.approach_speed == b.approach_speed &&
+         a.kicks == b.kicks && a.kick_events == b.kick_events && a.rebuilds == b.rebuilds &&
+         std::memcmp(&a.injected_energy, &b.injected_energy, sizeof(double)) == 0 &&
+         std::memcmp(&a.dissipated_energy, &b.dissipated_energy, sizeof(double)) == 0 &&
+         std::memcmp(&a.virial, &b.virial, sizeof(double)) == 0 &&
+         std::memcmp(&a.ke_integral, &b.ke_integral, sizeof(double)) == 0;
 }
 
 }  // namespace
@@ -122,7 +96,8 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
   if (s.phase != ReplicaPhase::Equilibrating &&
       // Data sets sit up to one kick interval past k dt (off the kick phase, replica.cpp).
       !(s.time <= (s.t_start + double(sets) * plan.data_set_interval +
-                   (plan.forced ? plan.kick_interval : 0.0)) * (1 + 1e-12)))
+                   (plan.forced ? plan.kick_interval : 0.0)) *
+                      (1 + 1e-12)))
     refuse(fmt::format("t = {} beyond the last data set", s.time));
   if (!stats_ok(s.stats) || !stats_ok(s.start) || !not_before(s.stats, s.start) ||
       (s.in_set && !(stats_ok(s.set_start) && not_before(s.stats, s.set_start))))
@@ -136,20 +111,13 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
           std::isfinite(t.momentum)))
       refuse("a data-set record is not finite");
 
-  // Particles: finite, inside the box [0, L), no overlaps.
-  const double l = plan.box_length;
-  for (uint32_t i = 0; i < plan.n; ++i) {
-    const Vec3& p = s.pos[i];
-    if (!finite(p) || !finite(s.vel[i]))
-      refuse(fmt::format("particle {} has a position or velocity that is not finite", i));
-    if (!(p.x >= 0 && p.x < l && p.y >= 0 && p.y < l && p.z >= 0 && p.z < l))
-      refuse(fmt::format("particle {} at ({}, {}, {}) is outside the box [0, {})", i, p.x, p.y, p.z,
-                         l));
-  }
-  // The engine keeps pairs at >= 1 - 1e-9 (round-off of the contact times); 1e-6 is a margin.
-  const double closest = closest_pair_below(s.pos, l, 1.0 - 1e-6);
-  if (closest < 1.0 - 1e-6)
-    refuse(fmt::format("two spheres overlap (centres {:.6g} apart, diameter 1)", closest));
+  // Particles: the shared check (finite, inside the box [0, L), no overlaps); the engine keeps
+  // pairs at >= 1 - 1e-9 (round-off of the contact times), 1e-6 is a margin.
+  std::vector<Vec3> pos = s.pos;
+  if (const auto problem =
+          particle_problem(pos, s.vel, plan.box_length, {.wrap = false, .min_distance = 1 - 1e-6}))
+    refuse(*problem);
+  check_checkpoint_counters(s, config, plan);
 
   // The sampler state must be one that this configuration's sampler can take back.
   try {
@@ -168,7 +136,7 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
       const Engine eng(ep, s.engine_state);
       const Snapshot snap = eng.snapshot();
       bool same = eng.size() == plan.n && eng.time() == s.time && eng.kick_step() == s.kick_step &&
-                  eng.noise_strength() == s.strength;
+                  eng.noise_strength() == s.strength && same_stats(eng.stats(), s.stats);
       for (uint32_t k = 0; same && k < snap.id.size(); ++k)
         same = std::memcmp(&snap.pos[k], &s.pos[snap.id[k]], sizeof(Vec3)) == 0 &&
                std::memcmp(&snap.vel[k], &s.vel[snap.id[k]], sizeof(Vec3)) == 0;

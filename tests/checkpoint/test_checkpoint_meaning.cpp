@@ -2,7 +2,10 @@
 // valid checksum but a data-set count of 100,000 (config: 2), a NaN position, a position
 // outside the box, two overlapping spheres, a particle too many, an infinite velocity, a time
 // before the start, or an engine state that is not that of its particles, is refused, and the
-// previous checkpoint is used; with no sensible checkpoint left the resume is refused (exit 2).
+// previous checkpoint is used; so is one whose counters, energies or records contradict each
+// other (a collision or approach-speed counter of 2^62, a data-set T of 1e300, a NaN
+// equilibration T, an energy that the injected and dissipated sums do not balance); with no
+// sensible checkpoint left the resume is refused (exit 2).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -89,10 +92,30 @@ TEST_F(Meaning, EachNonsenseIsRefusedAndThePreviousCheckpointUsed) {
       // per particle, position first): the state no longer matches the stored particles.
       {"engine state", [](ReplicaState& s) { s.engine_state[200 + 104 * 3 + 7] ^= 0x10; }},
       {"seed", [](ReplicaState& s) { s.seed += 1; }},
+      // Counters, energies and records against what their neighbours imply. The engine state
+      // is dropped (as in a version-1 file, which has none), so that these bounds alone must
+      // refuse them: with it, its own counters would differ from the recorded ones.
+      {"collisions", [](ReplicaState& s) { s.stats.collisions = uint64_t(1) << 62; }},
+      {"approach", [](ReplicaState& s) { s.stats.approach_speed[12] = uint64_t(1) << 62; }},
+      {"temperature", [](ReplicaState& s) { s.sets[1].temperature = 1e300; }},
+      {"equilibration T", [nan](ReplicaState& s) { s.eq.result.temperature = nan; }},
+      {"collision frequency", [](ReplicaState& s) { s.sets[0].collision_frequency *= 3; }},
+      {"kinetic energy", [](ReplicaState& s) { s.stats.dissipated_energy *= 1.001; }},
+      {"kinetic energy", [](ReplicaState& s) { s.vel[4] *= 1.1; }},
+      {"kicks", [](ReplicaState& s) { s.stats.kicks += 1; }},
+      {"F", [](ReplicaState& s) { s.eq.result.strength *= 1.5; }},
+      {"sampler", [](ReplicaState& s) { s.sampler.curves[1][0][0] *= 1.001; }},
+      {"pooled", [](ReplicaState& s) { s.sampler.pooled_counts[3] += 1; }},
+      {"mean temperature", [](ReplicaState& s) { s.sets[0].mean_temperature = 1e300; }},
+      // The recorded counters must be the engine state's own.
+      {"engine state", [](ReplicaState& s) { s.stats.collisions -= 1; }},
   };
   for (const auto& [what, mutate] : cases) {
     ReplicaState bad = good_;
     mutate(bad);
+    if (what != "engine state" && what != "seed" && what != "particles" && what != "data sets" &&
+        what != "times" && what != "overlap" && what != "not finite" && what != "outside the box")
+      bad.engine_state.clear();
     // The overlap case must stay inside the box to test the overlap check alone.
     for (Vec3& p : bad.pos)
       for (int d = 0; d < 3; ++d)
@@ -109,6 +132,14 @@ TEST_F(Meaning, EachNonsenseIsRefusedAndThePreviousCheckpointUsed) {
   }
 }
 
+// Without its engine state the run's own checkpoint still passes the counter bounds (they
+// hold for any run, not only for one that kept its engine state).
+TEST_F(Meaning, TheRunsOwnCountersPassWithoutTheEngineState) {
+  ReplicaState s = good_;
+  s.engine_state.clear();
+  EXPECT_NO_THROW(check_checkpoint_meaning(s, config_, plan_, 0));
+}
+
 TEST_F(Meaning, NoSensibleCheckpointLeftIsBadInput) {
   ReplicaState bad = good_;
   bad.data_sets = 100000;
@@ -120,6 +151,53 @@ TEST_F(Meaning, NoSensibleCheckpointLeftIsBadInput) {
   const std::string err = slurp(dir_ / "r.log");
   EXPECT_NE(err.find("fails the meaning checks"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+}
+
+// A state that the engine's watchdog finds stuck (StuckError) came from a damaged checkpoint
+// that passed every check: the replica runs again from the previous checkpoint, with one
+// warning line, and the damaged newest file is never rotated into .prev; stuck again, or with
+// no previous file, it is bad input naming the file; stuck on a fresh start is rethrown.
+TEST_F(Meaning, AStuckStateFallsBackToThePreviousCheckpoint) {
+  install(good_);
+  std::vector<std::string> log;
+  std::vector<std::pair<std::string, bool>> runs;  // file and newest_ok of each attempt
+  auto runner = [&](bool stuck_on_prev) {
+    return [&, stuck_on_prev](std::optional<LoadedCheckpoint> c) {
+      runs.emplace_back(c ? c->file.filename().string() : "", c ? c->newest_ok : true);
+      if (c && (c->file.filename() == kCheckpointFile || stuck_on_prev))
+        throw StuckError("the event loop made no progress: test");
+      return c ? c->state : ReplicaState{};
+    };
+  };
+  auto previous = [&] { return load_checkpoint(dir_, checker(), true); };
+  auto logger = [&](const std::string& s) { log.push_back(s); };
+  const ReplicaState s =
+      run_with_fallback(load_checkpoint(dir_, checker()), previous, runner(false), logger);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].first, kCheckpointFile);
+  EXPECT_EQ(runs[1].first, kCheckpointPrevFile);
+  EXPECT_FALSE(runs[1].second);  // the writer must not rotate the damaged newest file
+  EXPECT_EQ(s.sets.size(), good_.sets.size());
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log[0].find("makes no progress"), std::string::npos) << log[0];
+  EXPECT_NE(log[0].find("using the previous checkpoint"), std::string::npos) << log[0];
+
+  runs.clear();
+  try {
+    run_with_fallback(load_checkpoint(dir_, checker()), previous, runner(true), logger);
+    ADD_FAILURE() << "a state stuck twice was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(kCheckpointPrevFile), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(runs.size(), 2u);
+  fs::remove(dir_ / kCheckpointPrevFile);
+  EXPECT_THROW(run_with_fallback(load_checkpoint(dir_, checker()), previous, runner(false), logger),
+               InputError);
+  auto always = [](std::optional<LoadedCheckpoint>) -> ReplicaState {
+    throw StuckError("the event loop made no progress: test");
+  };
+  EXPECT_THROW(run_with_fallback(std::nullopt, previous, always, logger), StuckError);
 }
 
 }  // namespace
