@@ -17,4 +17,11 @@ struct CollapseError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The event loop made no progress (the engine's watchdog: 2^24 events that did not move time):
+// a damaged state that passed every check. A resumed run falls back to the previous
+// checkpoint (run/run.cpp); what remains is bad input (exit code 2), or a bug (exit code 1).
+struct StuckError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace grangas

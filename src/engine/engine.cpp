@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -61,6 +62,8 @@ Engine& Engine::operator=(Engine&&) noexcept = default;
 void Engine::setup() {
   if ((p_.interrupt_every & (p_.interrupt_every - 1)) != 0 || p_.interrupt_every == 0)
     throw std::invalid_argument("Engine: interrupt_every must be a power of two");
+  if ((p_.watch_events & (p_.watch_events - 1)) != 0 || p_.watch_events == 0)
+    throw std::invalid_argument("Engine: watch_events must be a power of two");
   // The bounds the state reader holds them to (a skin of 1e6 sigma would be no list).
   if (!(p_.list_skin >= 0 && p_.list_skin < 1e6) ||
       !(p_.list_headroom >= 1 && p_.list_headroom < 1e6))
@@ -138,6 +141,7 @@ void Engine::canonicalize() {
   events_ = 0;
   collisions_in_window_ = 0;
   collapse_t0_ = t_now_;
+  watch_t0_ = t_now_;
 }
 
 template <bool kMix>
@@ -177,9 +181,12 @@ bool Engine::run_events(const Interrupt& interrupt) {
         cross<kMix>(i, t);
       }
     }
-    // Checked after the event, so that a continued call starts with the next one.
-    if ((++events_ & mask) == 0 || i == n_)
+    // Checked after the event, so that a continued call starts with the next one. The
+    // watchdog rides on the same rare branch: the hot loop pays nothing for it.
+    if ((++events_ & mask) == 0 || i == n_) {
+      if ((events_ & (p_.watch_events - 1)) == 0) check_progress();
       if (interrupt && interrupt()) return false;
+    }
   }
 }
 
@@ -317,6 +324,23 @@ void Engine::check_collapse() {
         "raise engine.collapse_guard or the restitution",
         t_now_, t_now_ - collapse_t0_, p_.collapse_window, p_.guard_speed));
   collapse_t0_ = t_now_;
+}
+
+// Every watch_events (2^24) events time must move by more than the collapse window (or, without
+// one, by more than 64 ulps of t). No sound state comes near: the slowest is a few kicks per event
+// at the shortest kick interval, 2^24 events >= 2^24 * 2e-4 tau / (3 N) = 1100 tau / N against
+// a window of 1e-6 * 2^20 tau / (5 N) = 0.2 tau / N (run/plan.cpp), and a collapse is caught
+// 16 times earlier by check_collapse(). A damaged state that loops in place is caught here.
+void Engine::check_progress() {
+  const double moved = t_now_ - watch_t0_;
+  const double least =
+      std::max(p_.collapse_window, 64 * std::numeric_limits<double>::epsilon() * std::abs(t_now_));
+  if (!(moved > least))
+    throw StuckError(fmt::format(
+        "the event loop made no progress: {} events advanced time by {:.3g} (at least {:.3g} "
+        "expected) at t = {:.17g}; the state is damaged",
+        p_.watch_events, moved, least, t_now_));
+  watch_t0_ = t_now_;
 }
 
 double Engine::kinetic_energy() const {

@@ -75,6 +75,10 @@ struct EngineParams {
   // Events between two calls of advance_to()'s interrupt predicate (a power of two; it is
   // also called after every kick event, whose cost grows with N_k).
   uint32_t interrupt_every = 1u << 14;
+  // The progress watchdog: every watch_events events (a power of two, looked at on the
+  // interrupt's branch) time must move by more than collapse_window, else StuckError
+  // (engine.cpp). Changes no result.
+  uint64_t watch_events = uint64_t(1) << 24;
   std::optional<WhiteNoiseParams> forcing;
   // Threads of the batch work (re-prediction after global kicks; 0 = all cores). Results
   // are bit for bit the same for any value.
@@ -196,6 +200,8 @@ class Engine {
   void cross(uint32_t i, double t);
   void system_event(double t);
   void check_collapse();
+  // The watchdog (engine.cpp): time must move every watch_events events.
+  void check_progress();
   // prediction (predict.cpp)
   template <bool kMix>
   void predict_cells(uint32_t i, int axis, int dir, uint32_t skip);  // dir 0: all 27 cells
@@ -309,6 +315,8 @@ class Engine {
   uint64_t collisions_in_window_ = 0;  // collapse detector: collisions only, never kicks
   uint32_t rebuilds_since_reorder_ = 0;
   double collapse_t0_ = 0;
+  // The watchdog's last look (not state: set at every segment start and state load).
+  double watch_t0_ = 0;
   bool in_segment_ = false;  // advance_to() was interrupted inside a segment towards target_
   double target_ = 0, segment_t0_ = 0;
   std::vector<CollisionRecord>* log_ = nullptr;

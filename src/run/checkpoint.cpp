@@ -281,10 +281,15 @@ ReplicaState decode_checkpoint(std::string_view bytes, const std::string& source
 }
 
 std::optional<LoadedCheckpoint> load_checkpoint(
-    const fs::path& dir, const std::function<void(const ReplicaState&)>& check) {
+    const fs::path& dir, const std::function<void(const ReplicaState&)>& check,
+    bool previous_only) {
   LoadedCheckpoint out;
   std::string errors;
   for (const char* name : {kCheckpointFile, kCheckpointPrevFile}) {
+    if (previous_only && name == kCheckpointFile) {
+      out.newest_ok = false;
+      continue;
+    }
     const fs::path p = dir / name;
     std::error_code ec;
     if (!fs::exists(p, ec)) {
@@ -309,6 +314,36 @@ std::optional<LoadedCheckpoint> load_checkpoint(
   if (!errors.empty())
     throw InputError(fmt::format("no intact checkpoint in '{}': {}", dir.string(), errors));
   return std::nullopt;
+}
+
+ReplicaState run_with_fallback(std::optional<LoadedCheckpoint> resume,
+                               const std::function<std::optional<LoadedCheckpoint>()>& previous,
+                               const ReplicaRunner& run,
+                               const std::function<void(const std::string&)>& log) {
+  const fs::path from = resume ? resume->file : fs::path();
+  auto stuck = [](const fs::path& file, const StuckError& e) {
+    return InputError(fmt::format("checkpoint '{}' leads to a state that makes no progress ({})",
+                                  file.string(), e.what()));
+  };
+  try {
+    return run(std::move(resume));
+  } catch (const StuckError& e) {
+    if (from.empty()) throw;
+    if (from.filename() != kCheckpointFile) throw stuck(from, e);
+    std::optional<LoadedCheckpoint> prev = previous();
+    if (!prev) throw stuck(from, e);
+    log(
+        fmt::format("warning: checkpoint '{}' leads to a state that makes no progress ({}); "
+                    "using the previous checkpoint",
+                    from.string(), e.what()));
+    prev->newest_ok = false;  // checkpoint.bin is damaged: never rotate it into .prev
+    const fs::path second = prev->file;
+    try {
+      return run(std::move(prev));
+    } catch (const StuckError& e2) {
+      throw stuck(second, e2);
+    }
+  }
 }
 
 void CheckpointWriter::write(const ReplicaState& s, const Engine* eng, bool particles) {

@@ -42,8 +42,21 @@ struct LoadedCheckpoint {
 // The newest intact checkpoint in `dir`: checkpoint.bin, else checkpoint.prev.bin.
 // nullopt if neither exists; InputError if files exist but none is intact. `check` (e.g.
 // check_checkpoint_meaning) may throw InputError to refuse a decoded file as well.
+// previous_only: checkpoint.prev.bin alone (the fallback of run_with_fallback).
 std::optional<LoadedCheckpoint> load_checkpoint(
-    const std::filesystem::path& dir, const std::function<void(const ReplicaState&)>& check = {});
+    const std::filesystem::path& dir, const std::function<void(const ReplicaState&)>& check = {},
+    bool previous_only = false);
+
+// Runs `run` from `resume`. If the engine's watchdog finds the state stuck (StuckError: a
+// damaged checkpoint that passed every check) and it came from checkpoint.bin, logs one
+// warning line and runs again from checkpoint.prev.bin (`previous` loads it, checked); the
+// damaged newest file is then overwritten, never rotated into .prev. Stuck with nothing to
+// fall back to is an InputError naming the file; stuck on a fresh start is rethrown (a bug).
+using ReplicaRunner = std::function<ReplicaState(std::optional<LoadedCheckpoint>)>;
+ReplicaState run_with_fallback(std::optional<LoadedCheckpoint> resume,
+                               const std::function<std::optional<LoadedCheckpoint>()>& previous,
+                               const ReplicaRunner& run,
+                               const std::function<void(const std::string&)>& log);
 
 // Writes checkpoints of one replica into `dir`, keeping the previous one.
 class CheckpointWriter {

@@ -66,7 +66,8 @@ void log_header(RunLog& log, const Config& config, const RunPlan& plan) {
 // The replica's newest intact checkpoint, checked against the run's configuration; lines
 // about refused files are added to `warnings` (written to run.log once nothing can fail).
 std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::path& dir, uint32_t k,
-                                             std::vector<std::string>& warnings) {
+                                             std::vector<std::string>& warnings,
+                                             bool previous_only = false) {
   const auto r = uint32_t(config.run.replicas);
   const RunPlan plan = make_plan(config);
   auto meaning = [&](const ReplicaState& s) {
@@ -75,7 +76,8 @@ std::optional<LoadedCheckpoint> load_replica(const Config& config, const fs::pat
     saved.output = config.output;
     if (saved == config) check_checkpoint_meaning(s, config, plan, k);
   };
-  std::optional<LoadedCheckpoint> c = load_checkpoint(replica_dir(dir, k, r), meaning);
+  std::optional<LoadedCheckpoint> c =
+      load_checkpoint(replica_dir(dir, k, r), meaning, previous_only);
   if (!c) return c;
   for (const std::string& w : c->warnings)
     warnings.push_back("warning: " + w + "; using the previous checkpoint");
@@ -102,6 +104,19 @@ ReplicaJob make_job(const Config& config, const RunPlan& plan, const fs::path& d
                     [&log, prefix](const std::string& s) { log(prefix + s); },
                     std::move(progress),
                     engine_threads};
+}
+
+// run_replica from `resume`, falling back to the previous checkpoint if the state it gave is
+// stuck (run/checkpoint.hpp: run_with_fallback).
+ReplicaState run_replica_safely(const Config& config, const fs::path& dir, uint32_t k,
+                                const ReplicaJob& job, std::optional<LoadedCheckpoint> resume) {
+  auto previous = [&] {
+    std::vector<std::string> ignored;  // the files refused on the way are known already
+    return load_replica(config, dir, k, ignored, true);
+  };
+  return run_with_fallback(
+      std::move(resume), previous,
+      [&](std::optional<LoadedCheckpoint> c) { return run_replica(job, std::move(c)); }, job.log);
 }
 
 void report_stop(RunLog& log, const fs::path& dir, const std::vector<ReplicaState>& reps) {
@@ -155,8 +170,9 @@ std::vector<ReplicaState> run_replicas(const Config& config, const RunPlan& plan
   auto worker = [&] {
     for (uint32_t k = next++; k < r; k = next++) {
       try {
-        states[k] = run_replica(make_job(config, plan, dir, k, log, progress_of(k), engine_threads),
-                                resume[k]);
+        states[k] = run_replica_safely(
+            config, dir, k, make_job(config, plan, dir, k, log, progress_of(k), engine_threads),
+            std::move(resume[k]));
       } catch (...) {
         errors[k] = std::current_exception();
       }
@@ -282,7 +298,8 @@ ReplicaState run_replica_in(const Config& config, const fs::path& dir, uint32_t 
   for (const std::string& w : warnings) log(w);
   // One process per core under a launcher: all cores only when engine.threads asks for them.
   const unsigned engine_threads = config.engine.threads > 0 ? unsigned(config.engine.threads) : 1;
-  return run_replica(
+  return run_replica_safely(
+      config, dir, replica,
       make_job(
           config, plan, dir, replica, log, [](double, const std::string&) {}, engine_threads),
       std::move(resume));

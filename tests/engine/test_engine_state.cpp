@@ -226,6 +226,55 @@ TEST(EngineState, DamagedStateIsRefusedNotACrash) {
   EXPECT_THROW(Engine(p, std::string_view("short")), std::invalid_argument);
 }
 
+// A state whose bytes decode but whose numbers contradict each other is refused: a running
+// kinetic energy that is not the particles' (it let a damaged speed pass the energy bound), a
+// collapse window opened before its segment or after now (a false collapse), an event
+// predicted into the past or beyond the horizon (time would run backwards).
+TEST(EngineState, ContradictoryNumbersAreRefused) {
+  const StateCase c{.n = 60, .kicked = 10};
+  const EngineParams p = params(c);
+  Engine e(p, lattice_positions(c.n, p.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  ASSERT_FALSE(e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; }));
+  const std::string good = e.save_state();
+  ASSERT_NO_THROW(Engine(p, good));
+  // u32 magic, version, N, M | f64 skin, headroom | t, ke, next kick, stop, target, segment
+  // start, collapse start, F | ... | particles (104 bytes: r, v, t, cell, next, id, t_coll, ...)
+  // | cell heads (u32 each).
+  uint32_t m = 0;
+  std::memcpy(&m, good.data() + 12, 4);
+  const size_t particles = good.size() - 4 * size_t(m) * m * m - 104 * size_t(c.n);
+  auto with = [&](size_t at, double x) {
+    std::string b = good;
+    std::memcpy(b.data() + at, &x, 8);
+    return b;
+  };
+  auto f64 = [&](size_t at) {
+    double x;
+    std::memcpy(&x, good.data() + at, 8);
+    return x;
+  };
+  const double t = e.time();
+  ASSERT_EQ(f64(32), t);
+  ASSERT_EQ(f64(particles + 48), f64(particles + 48));  // particle 0's own time
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"kinetic energy", with(40, 2 * f64(40))},
+      {"collapse window", with(80, t + 0.25)},
+      {"collapse window", with(80, -1.0)},
+      {"event", with(particles + 68, t - 0.1)},     // particle 0's collision, in the past
+      {"event", with(particles + 104 + 76, 1e10)},  // particle 1's crossing, past the stop
+  };
+  for (const auto& [what, bytes] : cases) {
+    try {
+      Engine f(p, bytes);
+      ADD_FAILURE() << what << " was accepted";
+    } catch (const std::invalid_argument& err) {
+      EXPECT_NE(std::string(err.what()).find(what == "event" ? "out of range" : what),
+                std::string::npos)
+          << what << ": " << err.what();
+    }
+  }
+}
+
 // A version-2 state (written before the near-pair lists: no list parameters, no list flag)
 // resumes on its own cells without lists, whatever the parameters say, bit for bit; and
 // the version-3 state it saves again keeps those cells (it once said "cell grid of other
@@ -331,6 +380,47 @@ TEST(EngineState, KickEventsDoNotCountAsCollapse) {
   EXPECT_NO_THROW(e.advance_to(1.2));
   EXPECT_GT(e.stats().kick_events, 1'100'000u);
   EXPECT_LT(e.stats().collisions, 1u << 20);
+}
+
+// The progress watchdog: when watch_events events move time by no more than the collapse
+// window it throws StuckError (one line) instead of looping; it never changes a result (the
+// same run looked at every 16 events and every 2^24 gives the same state bit for bit). The
+// kick events of the test above, 2^16 of them in 0.066 < 1.5 time units, stand in for a
+// damaged state that loops in place.
+TEST(EngineState, WatchdogStopsALoopWithoutProgressAndChangesNothing) {
+  EngineParams p;
+  const uint32_t n = 200;
+  p.box_length = std::cbrt(n * M_PI / 6 / 0.2);
+  p.restitution = 1.0;
+  p.collapse_window = 1.5;
+  p.forcing = WhiteNoiseParams{1e-3, 1e-6, 2, 7};
+  p.watch_events = 1u << 16;
+  const auto pos = lattice_positions(n, p.box_length);
+  const auto vel = maxwellian_velocities(n, 1.0, 2);
+  Engine e(p, pos, vel);
+  try {
+    e.advance_to(1.2);
+    ADD_FAILURE() << "no StuckError";
+  } catch (const StuckError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("no progress"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    EXPECT_LT(e.time(), 0.1);
+  }
+  // Sound progress (the window below what 2^4 events take) passes, with the same numbers.
+  const StateCase c{.n = 60, .kicked = 10};
+  EngineParams q = params(c);
+  q.collapse_window = 1e-12;
+  EngineParams often = q;
+  often.watch_events = 16;
+  Engine a(q, lattice_positions(c.n, q.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  Engine b(often, lattice_positions(c.n, q.box_length), maxwellian_velocities(c.n, 1.0, 3));
+  ASSERT_NO_THROW(a.advance_to(3.0));
+  ASSERT_NO_THROW(b.advance_to(3.0));
+  EXPECT_GT(a.stats().collisions, 200u);
+  EXPECT_EQ(a.save_state(), b.save_state());
+  EXPECT_THROW(Engine(EngineParams{.box_length = 5, .watch_events = 3}, pos, vel),
+               std::invalid_argument);
 }
 
 }  // namespace
