@@ -9,7 +9,7 @@ from collections import namedtuple
 
 import numpy as np
 
-from ._core import core
+from ._core import InputError, core
 from .config import Config
 
 __all__ = ["Engine", "Snapshot", "initial_state"]
@@ -28,6 +28,34 @@ def initial_state(config=None):
                                        cfg["run.seed"]))
 
 
+def _number(x, name):
+    """x as a float that is finite and >= 0, else InputError naming `name`."""
+    try:
+        v = float(x)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} = {x!r}: must be a finite number >= 0") from None
+    if not (np.isfinite(v) and v >= 0):
+        raise InputError(f"{name} = {v}: must be a finite number >= 0")
+    return v
+
+
+def _inside_implied_box(positions, plan):
+    """Without box_length the box is that of the config (N at its volume fraction): positions
+    beyond it are refused rather than silently wrapped into a box nobody chose."""
+    pos = np.asarray(positions, dtype=float)
+    if pos.ndim != 2 or pos.shape[1] != 3 or not len(pos):
+        return  # the core names the shape
+    length = plan["box_length"]
+    outside = ~np.all((pos >= 0) & (pos < length), axis=1) & np.all(np.isfinite(pos), axis=1)
+    if outside.any():
+        i = int(np.argmax(outside))
+        raise InputError(
+            f"Engine: particle {i} at ({pos[i, 0]:.17g}, {pos[i, 1]:.17g}, {pos[i, 2]:.17g}) is "
+            f"outside the box [0, {length:.17g}) of N = {len(pos)} at volume fraction "
+            f"{plan['volume_fraction']:.6g} (positions span [{pos.min():.6g}, {pos.max():.6g}]); "
+            f"pass box_length= (positions outside it are then wrapped into it)")
+
+
 class Engine:
     """Engine(positions, velocities, box_length=..., restitution=..., noise_strength=...).
 
@@ -35,6 +63,12 @@ class Engine:
     the Enskog balance at that T) is given; `kick_interval` is dtbar in mean collision times
     and `kicked` N_k, as in the config. Or pass ``config=`` (a Config or dict) for every key;
     keywords then override it. ``start_time``/``kick_step`` continue an earlier state.
+
+    The state is checked as ``system.initial`` is: finite positions and velocities, no two
+    spheres closer than sigma = 1 (also across the periodic boundary; O(N)), N spheres that fit
+    the box. With ``box_length`` given, positions outside [0, L) are wrapped into the box;
+    without it the box is the config's (N at its volume fraction) and a position outside it is
+    refused. Each refusal is a ``grangas.InputError`` naming the particle and the value.
     """
 
     def __init__(self, positions, velocities, box_length=None, restitution=None, *,
@@ -52,8 +86,11 @@ class Engine:
         self.config = base.replace(system=system, forcing=forcing,
                                    run={"seed": seed}, engine={"collapse_guard": collapse_guard})
         self.plan = self.config.plan()
-        self._e = core.Engine(self.config.to_toml(), positions, velocities, float(start_time),
-                              int(kick_step))
+        if box_length is None:
+            _inside_implied_box(positions, self.plan)
+        # Every state is checked as system.initial is (finite, no overlaps, O(N)) in the core.
+        self._e = core.Engine(self.config.to_toml(), positions, velocities, _number(
+            start_time, "start_time"), int(kick_step))
 
     @classmethod
     def from_config(cls, config=None, positions=None, velocities=None):
@@ -93,7 +130,7 @@ class Engine:
 
     @noise_strength.setter
     def noise_strength(self, f):
-        self._e.noise_strength = float(f)
+        self._e.noise_strength = _number(f, "noise_strength")
 
     @property
     def stats(self):
@@ -114,7 +151,8 @@ class Engine:
         return core.measure.thermal_state(self.snapshot().velocities)[1]
 
     def min_pair_distance(self):
-        """Smallest pair distance, O(N^2): an overlap check."""
+        """The smallest centre distance over all pairs now (minimum image, in sigma; O(N^2)):
+        >= 1 up to the contact round-off (~1e-9) while the spheres do not overlap."""
         return self._e.min_pair_distance()
 
     def snapshot(self):

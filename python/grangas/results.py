@@ -6,9 +6,12 @@ itself, or ``index`` for a curve without one; format 2: <group>/<axis>), else th
 ``axis`` attribute names in <group>. Scalars are 0-d datasets.
 """
 from collections import namedtuple
+from contextlib import contextmanager
 
 import h5py
 import numpy as np
+
+from ._core import InputError
 
 Curve = namedtuple("Curve", "name axis_name axis mean std per_set count attrs")
 
@@ -30,8 +33,22 @@ def _walk(f):
     return curves, scalars
 
 
+@contextmanager
+def _open(path):
+    """results.h5 open for reading; a missing, truncated or damaged file (h5py's OSError, also
+    from a damaged dataset read inside the block) is an InputError naming it, as `grangas
+    figures` refuses it."""
+    try:
+        with h5py.File(path, "r") as f:
+            yield f
+    except (OSError, RuntimeError) as e:
+        why = " ".join(str(e).split()) or type(e).__name__
+        raise InputError(f"'{path}' cannot be read as results.h5 (truncated or damaged?): "
+                         f"{why}") from None
+
+
 def curve_names(path):
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         return _walk(f)[0]
 
 
@@ -66,13 +83,13 @@ def _curve(f, name):
 
 
 def read_curve(path, name):
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         return _curve(f, _resolve(_walk(f)[0], name))
 
 
 def read_config_text(path):
     """The resolved configuration (TOML text) that results.h5 stores as /config_toml."""
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         return _text(f["config_toml"][()])
 
 
@@ -88,14 +105,14 @@ def numeric_datasets(path):
 
 
 def read_scalars(path):
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         return {n: f[n][()].item() for n in _walk(f)[1] if f[n].dtype.kind in "iufb"}
 
 
 def to_xarray(path):
     import xarray as xr
     data, coords = {}, {}
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         names, scalars = _walk(f)
         for name in names:
             c = _curve(f, name)
@@ -117,7 +134,7 @@ def to_xarray(path):
 def per_set_frame(path):
     import pandas as pd
     cols = {}
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         for name in _walk(f)[0]:
             if not name.startswith("data_sets/"):
                 continue

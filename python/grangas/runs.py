@@ -67,7 +67,7 @@ class Run:
     @property
     def summary(self):
         """summary.json as a dict (read again when the file changes)."""
-        return self._cached("summary.json", lambda f: json.loads(f.read_text()))
+        return self._cached("summary.json", _read_json)
 
     def _cached(self, name, read):
         """read(path) of a file of the run, kept until the file's size or time changes."""
@@ -182,9 +182,39 @@ class Run:
         return write_gsd(self._trajectory(replica), path)
 
 
+def _read_json(path):
+    """The JSON file `path` as a dict; InputError naming it if it cannot be read or parsed."""
+    try:
+        value = json.loads(Path(path).read_text())
+    except (OSError, UnicodeDecodeError, ValueError) as e:
+        raise core.InputError(f"'{path}' cannot be read as JSON (damaged or truncated?): "
+                              f"{_one_line(e)}") from None
+    if not isinstance(value, dict):
+        raise core.InputError(f"'{path}' holds no JSON object")
+    return value
+
+
+def _one_line(e):
+    return " ".join(str(e).split()) or type(e).__name__
+
+
 def load(path):
-    """The run in directory `path`."""
-    return Run(path)
+    """The run in directory `path`; its config.toml and summary.json are read now, so that a
+    damaged file raises InputError naming it here rather than later."""
+    r = Run(path)
+    if (r.path / "config.toml").is_file():
+        r.config  # noqa: B018 -- parses it: InputError with the CLI's message
+    if (r.path / "summary.json").exists():
+        r.summary  # noqa: B018
+    return r
+
+
+def _threads(threads):
+    """threads as the CLI's --threads takes it (1 to 256), or 0 for engine.threads."""
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 0 <= threads <= 256:
+        raise core.InputError(f"threads = {threads!r}: must be an integer from 1 to 256, or 0 for "
+                              f"the config's engine.threads (as the CLI's --threads)")
+    return threads
 
 
 def analyze(path, out=None, measure=None, **keys):
@@ -228,6 +258,7 @@ def _finish(out, rc):
 def run(config=None, out=None, progress=True, threads=0, **tables):
     """Runs `config` (Config, dict, TOML path or None; keyword tables on top) into directory
     `out` (default grangas-out/<time>, as the CLI) and returns its Run."""
+    threads = _threads(threads)
     cfg = Config(config, **tables)
     out = str(out) if out is not None else core.default_out_dir()
     core.check_out_dir(out)
@@ -237,5 +268,6 @@ def run(config=None, out=None, progress=True, threads=0, **tables):
 
 def resume(path, progress=True, threads=0):
     """Continues the stopped run in `path` from its checkpoints (bit for bit) to its end."""
+    threads = _threads(threads)
     rc = _drive(path, lambda cb: core.resume_simulation(str(path), cb, threads), progress)
     return _finish(str(path), rc)

@@ -13,6 +13,7 @@
 #include "core/errors.hpp"
 #include "engine/initial_state.hpp"
 #include "io/config.hpp"
+#include "io/particle_check.hpp"
 #include "python/bindings.hpp"
 #include "run/plan.hpp"
 #include "run/plan_checks.hpp"
@@ -34,7 +35,14 @@ Engine make_engine(const std::string& toml_text, const Array& pos, const Array& 
   std::vector<Vec3> p = to_vec3(pos, "positions"), v = to_vec3(vel, "velocities");
   if (p.size() != v.size() || int64_t(p.size()) != c.system.n_particles)
     throw InputError(fmt_count(p.size(), v.size(), c.system.n_particles));
-  return Engine(engine_params(make_plan(c), c), p, v, start_time, kick_step);
+  if (!(std::isfinite(start_time) && start_time >= 0))
+    throw InputError("Engine: start_time = " + std::to_string(start_time) +
+                     " must be a finite time >= 0");
+  const RunPlan plan = make_plan(c);
+  // The checks of system.initial (io/particle_check.hpp): positions wrapped into the box.
+  if (const auto problem = particle_problem(p, v, plan.box_length, {.wrap = true}))
+    throw InputError("Engine: " + *problem);
+  return Engine(engine_params(plan, c), p, v, start_time, kick_step);
 }
 
 py::dict stats_dict(const EngineStats& s) {
@@ -105,7 +113,13 @@ void bind_engine(py::module_& m) {
       .def_property_readonly("size", &Engine::size)
       .def_property_readonly("box_length", &Engine::box_length)
       .def_property_readonly("kick_step", &Engine::kick_step)
-      .def_property("noise_strength", &Engine::noise_strength, &Engine::set_noise_strength)
+      .def_property("noise_strength", &Engine::noise_strength,
+                    [](Engine& e, double f) {
+                      if (!(std::isfinite(f) && f >= 0))
+                        throw InputError("noise_strength = " + std::to_string(f) +
+                                         ": must be a finite number >= 0 (F of Eq. 3)");
+                      e.set_noise_strength(f);
+                    })
       .def_property_readonly("stats", [](const Engine& e) { return stats_dict(e.stats()); })
       .def("kinetic_energy", &Engine::kinetic_energy)
       .def("momentum",
