@@ -29,7 +29,7 @@ add_library(fuzz_parsers STATIC
   ${SRC}/io/atomic_file.cpp ${SRC}/sweep/sweep_spec.cpp ${SRC}/run/checkpoint.cpp
   # system.initial: the config reader takes N and the box from an H5MD / extended-XYZ file
   ${SRC}/io/initial_state_file.cpp ${SRC}/io/h5md_reader.cpp ${SRC}/io/h5_file.cpp
-  ${SRC}/io/h5_ids.cpp ${SRC}/io/error_text.cpp)
+  ${SRC}/io/h5_ids.cpp ${SRC}/io/error_text.cpp ${SRC}/io/particle_check.cpp)
 target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(fuzz_parsers PUBLIC ${SRC} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
@@ -39,7 +39,14 @@ target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
 file(GLOB CHECK_SRC ${SRC}/engine/*.cpp ${SRC}/forcing/*.cpp ${SRC}/measure/*.cpp
      ${SRC}/theory/*.cpp)
 add_library(fuzz_checks STATIC ${CHECK_SRC} ${SRC}/run/plan.cpp ${SRC}/run/replica_seed.cpp
-                               ${SRC}/run/checkpoint_checks.cpp)
+                               ${SRC}/run/checkpoint_checks.cpp
+                               ${SRC}/run/checkpoint_checks_counters.cpp
+                               ${SRC}/run/start_state.cpp
+                               # data_set_time (the sets' intervals) and what replica.cpp needs
+                               ${SRC}/run/replica.cpp ${SRC}/run/equilibrate.cpp
+                               ${SRC}/run/stop.cpp ${SRC}/io/final_state.cpp
+                               ${SRC}/io/trajectory_output.cpp ${SRC}/io/h5md.cpp
+                               ${SRC}/io/xyz_dump.cpp)
 target_compile_options(fuzz_checks PRIVATE -fsanitize=fuzzer-no-link)
 target_link_libraries(fuzz_checks PUBLIC fuzz_parsers grangas::fftw3_threads PkgConfig::FFTW3
                                          grangas::fftw3f_threads PkgConfig::FFTW3F Threads::Threads)
