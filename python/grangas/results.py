@@ -96,7 +96,7 @@ def read_config_text(path):
 def numeric_datasets(path):
     """Every numeric dataset of results.h5 as {"group/name": float64 array}."""
     out = {}
-    with h5py.File(path, "r") as f:
+    with _open(path) as f:
         def visit(name, obj):
             if isinstance(obj, h5py.Dataset) and obj.dtype.kind in "fiu":
                 out[name] = np.asarray(obj[()], dtype=float)
