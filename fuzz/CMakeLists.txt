@@ -44,13 +44,9 @@ add_library(fuzz_checks STATIC ${CHECK_SRC} ${SRC}/run/plan.cpp ${SRC}/run/repli
                                ${SRC}/run/plan_checks.cpp ${SRC}/run/memory_estimate.cpp
                                ${SRC}/sweep/sweep_spec.cpp
                                ${SRC}/run/checkpoint_checks_counters.cpp
-                               ${SRC}/run/start_state.cpp
-                               # data_set_time (the sets' intervals) and what replica.cpp needs
-                               ${SRC}/run/replica.cpp ${SRC}/run/equilibrate.cpp
-                               ${SRC}/run/stop.cpp ${SRC}/io/final_state.cpp
-                               ${SRC}/io/trajectory_output.cpp ${SRC}/io/h5md.cpp
-                               ${SRC}/io/xyz_dump.cpp)
+                               ${SRC}/run/start_state.cpp)
 target_compile_options(fuzz_checks PRIVATE -fsanitize=fuzzer-no-link)
+target_include_directories(fuzz_checks PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(fuzz_checks PUBLIC fuzz_parsers grangas::fftw3_threads PkgConfig::FFTW3
                                          grangas::fftw3f_threads PkgConfig::FFTW3F Threads::Threads)
 

@@ -19,7 +19,8 @@ set(GRANGAS_PUBLIC_HEADERS
   theory/enskog.hpp theory/report.hpp theory/sonine_a3.hpp theory/sonine_polynomials.hpp
   theory/sonine_theory.hpp theory/hcs.hpp
   forcing/white_noise.hpp
-  engine/engine.hpp engine/batch_copy.hpp engine/cell_grid.hpp engine/event_tree.hpp engine/huge_alloc.hpp engine/near_list.hpp
+  engine/engine.hpp engine/batch_copy.hpp engine/cell_grid.hpp engine/event_tree.hpp
+  engine/huge_alloc.hpp engine/near_list.hpp engine/species.hpp
   engine/particle.hpp engine/initial_state.hpp
   measure/fft_grid.hpp measure/fits.hpp measure/linear_solve.hpp measure/measure_params.hpp
   measure/pair_shells.hpp measure/result_set.hpp measure/sampler.hpp measure/sampler_state.hpp

@@ -36,17 +36,6 @@ ReplicaState fresh_state(const ReplicaJob& job) {
 
 }  // namespace
 
-double data_set_time(const RunPlan& plan, uint64_t seed, double t_start, uint64_t k) {
-  // Absolute target times (no accumulated round-off). Kick events come every plan.kick_interval
-  // at fixed times; a data set taken at a fixed phase of that cycle is biased (just before a
-  // kick T is lowest and a2 highest), so set k is shifted by u_k in [0, 1) kick intervals,
-  // u_k keyed by k alone: resumed and extended runs draw the same shifts (docs/measurements.md).
-  const double base = t_start + double(k + 1) * plan.data_set_interval;
-  if (!plan.forced) return base;
-  RandomStream rs(seed, Stream::SamplePhase, k, 0);
-  return base + rs.uniform() * plan.kick_interval;
-}
-
 fs::path replica_dir(const fs::path& run_dir, uint32_t replica, uint32_t replicas) {
   return replicas <= 1 ? run_dir : run_dir / fmt::format("replica-{}", replica);
 }

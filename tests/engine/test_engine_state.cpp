@@ -244,12 +244,12 @@ TEST(EngineState, ContradictoryNumbersAreRefused) {
   ASSERT_FALSE(e.advance_to(0.5, [n = 0]() mutable { return ++n == 3; }));
   const std::string good = e.save_state();
   ASSERT_NO_THROW(Engine(p, good));
-  // u32 magic, version, N, M | f64 skin, headroom | t, ke, next kick, stop, target, segment
-  // start, collapse start, F | ... | particles (104 bytes: r, v, t, cell, next, id, t_coll, ...)
-  // | cell heads (u32 each).
+  // u32 magic, version, N, M | f64 skin, headroom | u32 species count (0) | t, ke, next kick,
+  // stop, target, segment start, collapse start, F | ... | particles (104 bytes: r, v, t, cell,
+  // next, id, t_coll, ...) | cell heads (u32 each) | u64 segment collisions (no lists here).
   uint32_t m = 0;
   std::memcpy(&m, good.data() + 12, 4);
-  const size_t particles = good.size() - 4 * size_t(m) * m * m - 104 * size_t(c.n);
+  const size_t particles = good.size() - 8 - 4 * size_t(m) * m * m - 104 * size_t(c.n);
   auto with = [&](size_t at, double x) {
     std::string b = good;
     std::memcpy(b.data() + at, &x, 8);
@@ -261,12 +261,12 @@ TEST(EngineState, ContradictoryNumbersAreRefused) {
     return x;
   };
   const double t = e.time();
-  ASSERT_EQ(f64(32), t);
+  ASSERT_EQ(f64(36), t);
   ASSERT_EQ(f64(particles + 48), f64(particles + 48));  // particle 0's own time
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"kinetic energy", with(40, 2 * f64(40))},
-      {"collapse window", with(80, t + 0.25)},
-      {"collapse window", with(80, -1.0)},
+      {"kinetic energy", with(44, 2 * f64(44))},
+      {"collapse window", with(84, t + 0.25)},
+      {"collapse window", with(84, -1.0)},
       {"event", with(particles + 68, t - 0.1)},     // particle 0's collision, in the past
       {"event", with(particles + 104 + 76, 1e10)},  // particle 1's crossing, past the stop
   };
