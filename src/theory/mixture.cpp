@@ -14,7 +14,6 @@ namespace grangas::theory {
 
 namespace {
 
-constexpr double kPi = std::numbers::pi;
 
 size_t count(const MixtureState& m) {
   return m.species.size();
@@ -133,7 +132,7 @@ void check_mixture(const MixtureState& m) {
 std::vector<double> number_densities(const MixtureState& m) {
   double s3 = 0;
   for (const MixtureSpecies& s : m.species) s3 += s.fraction * s.diameter * s.diameter * s.diameter;
-  const double n = m.volume_fraction / (kPi / 6 * s3);
+  const double n = m.volume_fraction / (std::numbers::pi / 6 * s3);
   std::vector<double> out;
   for (const MixtureSpecies& s : m.species) out.push_back(s.fraction * n);
   return out;
@@ -145,8 +144,8 @@ std::vector<double> bmcsl_contact_values(const MixtureState& m) {
   double xi2 = 0, xi3 = 0;
   for (size_t s = 0; s < k; ++s) {
     const double d = m.species[s].diameter;
-    xi2 += kPi / 6 * n[s] * d * d;
-    xi3 += kPi / 6 * n[s] * d * d * d;
+    xi2 += std::numbers::pi / 6 * n[s] * d * d;
+    xi3 += std::numbers::pi / 6 * n[s] * d * d * d;
   }
   std::vector<double> chi(k * k);
   for (size_t s = 0; s < k; ++s)
@@ -168,7 +167,7 @@ std::vector<double> cooling_rates(const MixtureState& m, const std::vector<doubl
       const double mu_ts = mt / (ms + mt), sig = sigma_st(m, s, t);
       const double speed = std::sqrt(2 * temp[s] / ms + 2 * temp[t] / mt);
       const double bracket = 1 - 0.5 * mu_ts * (1 + e) * (1 + ms * temp[t] / (mt * temp[s]));
-      zeta[s] += 8 * std::sqrt(kPi) / 3 * n[t] * chi[s * k + t] * sig * sig * mu_ts * (1 + e) *
+      zeta[s] += 8 * std::sqrt(std::numbers::pi) / 3 * n[t] * chi[s * k + t] * sig * sig * mu_ts * (1 + e) *
                  speed * bracket;
     }
   return zeta;
@@ -182,7 +181,7 @@ std::vector<double> collision_frequencies(const MixtureState& m, const std::vect
     for (size_t t = 0; t < k; ++t) {
       const double sig = sigma_st(m, s, t);
       const double a = temp[s] / m.species[s].mass + temp[t] / m.species[t].mass;
-      nu[s * k + t] = n[t] * chi[s * k + t] * kPi * sig * sig * std::sqrt(8 * a / kPi);
+      nu[s * k + t] = n[t] * chi[s * k + t] * std::numbers::pi * sig * sig * std::sqrt(8 * a / std::numbers::pi);
     }
   return nu;
 }
