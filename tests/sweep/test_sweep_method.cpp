@@ -5,7 +5,7 @@
 
 #include <cstdlib>
 
-#include "checkpoint/process_util.hpp"
+#include "sweep/sweep_fixture.hpp"
 
 namespace grangas {
 namespace {
@@ -30,28 +30,9 @@ method = "dsmc"
 "run.seed" = 3
 )";
 
-bool have_mpirun() {
-  return std::system("command -v mpirun >/dev/null 2>&1") == 0;
-}
-
-class SweepMethod : public ::testing::Test {
+class SweepMethod : public SweepFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("grangas_sweep_method_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    spec_ = dir_ / "sweep.toml";
-    std::ofstream(spec_) << kSweep;
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  std::vector<std::string> sweep_args(const fs::path& out) const {
-    return {GRANGAS_EXE, "sweep", spec_.string(), "--out", out.string(), "--quiet"};
-  }
-  fs::path dir_, spec_;
+  SweepMethod() : SweepFixture(kSweep) {}
 };
 
 TEST_F(SweepMethod, DsmcPointsRunTheDsmcSolverWhereverTheSweepRuns) {
@@ -105,10 +86,8 @@ TEST_F(SweepMethod, DsmcPointsRunTheDsmcSolverWhereverTheSweepRuns) {
   EXPECT_EQ(slurp(slurm / "sweep.csv"), csv);
 
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
-  const std::string cmd = "exec mpirun -np 2 --oversubscribe --allow-run-as-root '" +
-                          std::string(GRANGAS_EXE) + "' sweep '" + spec_.string() + "' --out '" +
-                          (dir_ / "mpi").string() + "' --quiet";
-  ASSERT_EQ(run({"/bin/sh", "-c", cmd}, dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
+  ASSERT_EQ(run(under_mpirun(sweep_args(dir_ / "mpi")), dir_ / "mpi.log"), 0)
+      << slurp(dir_ / "mpi.log");
   EXPECT_EQ(slurp(dir_ / "mpi" / "sweep.csv"), csv);
   EXPECT_EQ(h5_datasets(dir_ / "mpi" / "dsmc_e0.8" / "results.h5"), want);
 }

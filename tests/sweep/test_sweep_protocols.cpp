@@ -7,7 +7,7 @@
 
 #include <cstdlib>
 
-#include "checkpoint/process_util.hpp"
+#include "sweep/sweep_fixture.hpp"
 
 namespace grangas {
 namespace {
@@ -34,37 +34,13 @@ checkpoint_seconds = 0.001
 )";
 const char* kPoints[] = {"restitution=0.5", "restitution=0.7"};
 
-bool have_mpirun() {
-  return std::system("command -v mpirun >/dev/null 2>&1") == 0;
-}
-
-std::vector<std::string> mpi(const std::vector<std::string>& args) {
-  std::string cmd = "exec mpirun -np 2 --oversubscribe --allow-run-as-root";
-  for (const std::string& a : args) cmd += " '" + a + "'";
-  return {"/bin/sh", "-c", cmd};
-}
-
 nlohmann::json json_of(const fs::path& file) {
   return nlohmann::json::parse(slurp(file));
 }
 
-class SweepProtocols : public ::testing::Test {
+class SweepProtocols : public SweepFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("grangas_sweep_protocols_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    spec_ = dir_ / "sweep.toml";
-    std::ofstream(spec_) << kCoolingSweep;
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  std::vector<std::string> sweep_args(const fs::path& out) const {
-    return {GRANGAS_EXE, "sweep", spec_.string(), "--out", out.string(), "--quiet"};
-  }
+  SweepProtocols() : SweepFixture(kCoolingSweep) {}
   // Every point ok, with its cooling outputs; returns the table.
   std::string expect_cooling_points(const fs::path& out) {
     const std::string csv = slurp(out / "sweep.csv");
@@ -81,7 +57,6 @@ class SweepProtocols : public ::testing::Test {
     }
     return csv;
   }
-  fs::path dir_, spec_;
 };
 
 TEST_F(SweepProtocols, CoolingPointsSucceedOnEveryPathWithTheSameOutputs) {
@@ -108,7 +83,7 @@ TEST_F(SweepProtocols, CoolingPointsSucceedOnEveryPathWithTheSameOutputs) {
   ASSERT_EQ(run(sweep_args(slurm), dir_ / "collect.log"), 0) << slurp(dir_ / "collect.log");
   EXPECT_EQ(expect_cooling_points(slurm), csv);
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
-  ASSERT_EQ(run(mpi(sweep_args(ranks)), dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
+  ASSERT_EQ(run(under_mpirun(sweep_args(ranks)), dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
   EXPECT_EQ(expect_cooling_points(ranks), csv);
   for (const char* p : kPoints)
     EXPECT_EQ(json_of(ranks / p / "cooling.json"), json_of(serial / p / "cooling.json")) << p;
@@ -124,7 +99,8 @@ TEST_F(SweepProtocols, CoolingThroughMpirunEqualsTheSerialRun) {
   ASSERT_EQ(run({GRANGAS_EXE, "run", cfg.string(), "--out", a.string(), "-q"}, dir_ / "a.log"), 0)
       << slurp(dir_ / "a.log");
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
-  ASSERT_EQ(run(mpi({GRANGAS_EXE, "run", cfg.string(), "--out", b.string(), "-q"}), dir_ / "b.log"),
+  ASSERT_EQ(run(under_mpirun({GRANGAS_EXE, "run", cfg.string(), "--out", b.string(), "-q"}),
+                dir_ / "b.log"),
             0)
       << slurp(dir_ / "b.log");
   // Bit for bit: the same JSON numbers (cooling.json holds no wall-clock field).

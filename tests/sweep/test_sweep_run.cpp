@@ -9,7 +9,7 @@
 #include <cerrno>
 #include <cstdlib>
 
-#include "checkpoint/process_util.hpp"
+#include "sweep/sweep_fixture.hpp"
 
 namespace grangas {
 namespace {
@@ -34,36 +34,9 @@ checkpoint_seconds = 0.001
 const char* kPoints[] = {"restitution=0.4_seed=1", "restitution=0.4_seed=2",
                          "restitution=0.8_seed=1", "restitution=0.8_seed=2"};
 
-bool have_mpirun() {
-  return std::system("command -v mpirun >/dev/null 2>&1") == 0;
-}
-
-class Sweep : public ::testing::Test {
+class Sweep : public SweepFixture {
  protected:
-  void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("grangas_sweep_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    spec_ = dir_ / "sweep.toml";
-    std::ofstream(spec_) << kSweep;
-  }
-  void TearDown() override {
-    if (!HasFailure()) fs::remove_all(dir_);
-  }
-  std::vector<std::string> sweep_args(const fs::path& out) const {
-    return {GRANGAS_EXE, "sweep", spec_.string(), "--out", out.string(), "--quiet"};
-  }
-  std::vector<std::string> mpi(std::vector<std::string> args, int np) const {
-    std::vector<std::string> m = {"/bin/sh", "-c", ""};
-    std::string cmd =
-        "exec mpirun -np " + std::to_string(np) + " --oversubscribe --allow-run-as-root";
-    for (const std::string& a : args) cmd += " '" + a + "'";
-    m[2] = cmd;
-    return m;
-  }
-  fs::path dir_, spec_;
+  Sweep() : SweepFixture(kSweep) {}
 };
 
 TEST_F(Sweep, SerialAndMpiGiveTheSameTable) {
@@ -84,7 +57,7 @@ TEST_F(Sweep, SerialAndMpiGiveTheSameTable) {
   EXPECT_EQ(slurp(jobs / "sweep.csv"), csv);
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
   const fs::path par = dir_ / "mpi";
-  ASSERT_EQ(run(mpi(sweep_args(par), 2), dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
+  ASSERT_EQ(run(under_mpirun(sweep_args(par), 2), dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
   EXPECT_EQ(slurp(par / "sweep.csv"), csv);
   EXPECT_EQ(h5_datasets(par / "sweep.h5"), h5_datasets(serial / "sweep.h5"));
   for (const char* p : kPoints)
@@ -237,8 +210,9 @@ TEST_F(Sweep, ReplicasPoolTheirDataSetsOnThreadsAndOnRanks) {
   EXPECT_NE(s["replicas"][0]["seed"], s["replicas"][1]["seed"]);
   EXPECT_TRUE(fs::exists(a / "replica-1" / "checkpoint.bin"));
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
-  ASSERT_EQ(
-      run(mpi({GRANGAS_EXE, "run", cfg.string(), "--out", b.string(), "-q"}, 2), dir_ / "b.log"), 0)
+  ASSERT_EQ(run(under_mpirun({GRANGAS_EXE, "run", cfg.string(), "--out", b.string(), "-q"}, 2),
+                dir_ / "b.log"),
+            0)
       << slurp(dir_ / "b.log");
   EXPECT_EQ(physics(b / "summary.json"), s);
   EXPECT_EQ(h5_datasets(b / "results.h5"), h5_datasets(a / "results.h5"));
@@ -249,9 +223,9 @@ TEST_F(Sweep, ReplicasPoolTheirDataSetsOnThreadsAndOnRanks) {
 TEST_F(Sweep, MpiRunRefusesWhatTheSerialRunRefuses) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
   const fs::path out = dir_ / "out";
-  EXPECT_EQ(run(mpi({GRANGAS_EXE, "run", "--out", out.string(), "-q", "--set",
-                     "system.n_particles=300", "--set", "forcing.kind=none"},
-                    2),
+  EXPECT_EQ(run(under_mpirun({GRANGAS_EXE, "run", "--out", out.string(), "-q", "--set",
+                              "system.n_particles=300", "--set", "forcing.kind=none"},
+                             2),
                 dir_ / "mpi.log"),
             2)
       << slurp(dir_ / "mpi.log");
