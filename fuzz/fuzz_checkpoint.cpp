@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -62,10 +63,16 @@ bool mutate(ReplicaState& s, int kind, size_t i, double box) {
     case 6:
       s.time = -1.0;
       return true;
-    case 13:  // the engine state's running kinetic energy (u32 x 4, f64 x 3 before it)
-      if (s.engine_state.size() < 48) return false;
-      s.engine_state[47] = char(s.engine_state[47] ^ 0x10);
+    case 13: {  // the engine state's running kinetic energy: its exponent byte (u32 x 4,
+                // f64 x 2, u32 K, K species of 2 f64, then t and ke)
+      if (s.engine_state.size() < 36) return false;
+      uint32_t k = 0;
+      std::memcpy(&k, s.engine_state.data() + 32, 4);
+      const size_t top = 44 + 16 * size_t(k) + 7;
+      if (k > 255 || s.engine_state.size() <= top) return false;
+      s.engine_state[top] = char(s.engine_state[top] ^ 0x10);
       return true;
+    }
     default:
       break;
   }

@@ -74,8 +74,8 @@ TEST_F(Meaning, EachNonsenseIsRefusedAndThePreviousCheckpointUsed) {
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<std::pair<std::string, std::function<void(ReplicaState&)>>> cases = {
       {"data sets", [](ReplicaState& s) { s.data_sets = 100000; }},
-      {"not finite", [&](ReplicaState& s) { s.pos[5].y = nan; }},
-      {"not finite", [&](ReplicaState& s) { s.vel[7].x = inf; }},
+      {"position", [&](ReplicaState& s) { s.pos[5].y = nan; }},  // not finite
+      {"velocity", [&](ReplicaState& s) { s.vel[7].x = inf; }},  // not finite
       {"outside the box", [&](ReplicaState& s) { s.pos[3].z = plan_.box_length + 0.25; }},
       {"outside the box", [&](ReplicaState& s) { s.pos[3].x = -1e-3; }},
       {"overlap",
@@ -107,14 +107,16 @@ TEST_F(Meaning, EachNonsenseIsRefusedAndThePreviousCheckpointUsed) {
       {"sampler", [](ReplicaState& s) { s.sampler.curves[1][0][0] *= 1.001; }},
       {"pooled", [](ReplicaState& s) { s.sampler.pooled_counts[3] += 1; }},
       {"mean temperature", [](ReplicaState& s) { s.sets[0].mean_temperature = 1e300; }},
-      // The recorded counters must be the engine state's own.
-      {"engine state", [](ReplicaState& s) { s.stats.collisions -= 1; }},
+      // The recorded counters must be the engine state's own (stale events: bounded by no
+      // other check, so only this one can refuse it).
+      {"engine state", [](ReplicaState& s) { s.stats.stale_events += 1; }},
   };
   for (const auto& [what, mutate] : cases) {
     ReplicaState bad = good_;
     mutate(bad);
     if (what != "engine state" && what != "seed" && what != "particles" && what != "data sets" &&
-        what != "times" && what != "overlap" && what != "not finite" && what != "outside the box")
+        what != "times" && what != "overlap" && what != "position" && what != "velocity" &&
+        what != "outside the box")
       bad.engine_state.clear();
     // The overlap case must stay inside the box to test the overlap check alone.
     for (Vec3& p : bad.pos)
@@ -128,6 +130,9 @@ TEST_F(Meaning, EachNonsenseIsRefusedAndThePreviousCheckpointUsed) {
     ASSERT_EQ(loaded->warnings.size(), 1u) << what;
     EXPECT_NE(loaded->warnings[0].find("fails the meaning checks"), std::string::npos)
         << loaded->warnings[0];
+    // Refused by the check the case is named for, not by another one.
+    EXPECT_NE(loaded->warnings[0].find(what), std::string::npos)
+        << what << ": " << loaded->warnings[0];
     EXPECT_LT(loaded->warnings[0].size(), 400u) << loaded->warnings[0];
   }
 }

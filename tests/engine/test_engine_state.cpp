@@ -262,7 +262,9 @@ TEST(EngineState, ContradictoryNumbersAreRefused) {
   };
   const double t = e.time();
   ASSERT_EQ(f64(36), t);
-  ASSERT_EQ(f64(particles + 48), f64(particles + 48));  // particle 0's own time
+  // Particle 0's own time (delayed states: its last event, never after now): the layout holds.
+  ASSERT_GE(f64(particles + 48), 0.0);
+  ASSERT_LE(f64(particles + 48), t);
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"kinetic energy", with(44, 2 * f64(44))},
       {"collapse window", with(84, t + 0.25)},
