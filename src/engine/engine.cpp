@@ -115,17 +115,22 @@ bool Engine::advance_to(double t, const Interrupt& interrupt) {
   // Every segment starts from a synchronised state and rebuilds from it alone, so that a run
   // resumed from a checkpoint taken between calls follows the same trajectory bit for bit.
   const double every = p_.reorder_interval;
+  // A segment that ended on its collision count is continued by the next one without a new
+  // collapse window or watchdog look: a collapse (many collisions, no time) would otherwise end
+  // segments every reorder_collisions and never reach the detector's 2^20 collisions.
+  bool counted_end = false;
   for (;;) {
     if (!in_segment_) {
       double next = every > 0 ? (std::floor(t_now_ / every) + 1) * every : t;
       while (every > 0 && next <= t_now_) next += every;  // t_now_ / every rounded down a step
       stop_ = std::min(next, t);
       segment_t0_ = t_now_;
-      canonicalize();
+      canonicalize(!counted_end);
       rebuild();
       in_segment_ = true;
     }
     if (!(mix_ ? run_events<true>(interrupt) : run_events<false>(interrupt))) return false;
+    counted_end = segment_collisions_ == segment_limit_;
     sync_all(stop_);
     in_segment_ = false;
     segment_collisions_ = 0;
@@ -135,11 +140,13 @@ bool Engine::advance_to(double t, const Interrupt& interrupt) {
 
 // The synchronised state in the form a fresh Engine built from snapshot() would have:
 // positions wrapped into [0, L) as snapshot() does, cells recomputed from positions, arrays
-// sorted by (cell, id), the running energy summed in that order, the collapse window reset.
-void Engine::canonicalize() {
+// sorted by (cell, id), the running energy summed in that order, the collapse window reset
+// (unless `new_window` is false: the segment continues one that ended on its collision count).
+void Engine::canonicalize(bool new_window) {
   for (Particle& a : part_) a.cell = wrapped_cell(a);  // reorder() rebuilds the cell lists
   reorder();
   ke_ = kinetic_energy();
+  if (!new_window) return;
   events_ = 0;
   collisions_in_window_ = 0;
   collapse_t0_ = t_now_;

@@ -196,7 +196,7 @@ class Engine {
   // false: the monodisperse one, the code it always was. Chosen once per advance_to().
   template <bool kMix>
   bool run_events(const Interrupt& interrupt);
-  void canonicalize();
+  void canonicalize(bool new_window = true);
   template <bool kMix>
   void collide(uint32_t i, uint32_t j, double t);
   template <bool kMix>

@@ -179,8 +179,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
     if (in_segment_ && !(std::isfinite(segment_t0_) && segment_t0_ <= t_now_ && t_now_ <= stop_ &&
                          stop_ <= target_ && std::isfinite(target_)))
       bad("segment times out of order");
-    // The collapse window opened inside this segment (canonicalize() opens it at its start).
-    if (in_segment_ && !(collapse_t0_ >= segment_t0_ && collapse_t0_ <= t_now_))
+    // The collapse window opened at or before now (canonicalize() opens it at a segment's start,
+    // or keeps it open across segments that ended on their collision count).
+    if (in_segment_ && !(collapse_t0_ <= t_now_ && collapse_t0_ >= 0))
       bad("collapse window out of range");
     for (double tc : last_collision_)
       if (!(tc <= t_now_ || tc == -EventTree::kNever)) bad("TC memory out of range");
@@ -257,7 +258,9 @@ Engine::Engine(const EngineParams& p, std::string_view state) : p_(p), e_(p.rest
       bad("segment collisions out of range");
     if (r.left() != 0) bad("bytes after the end");
     if (forcing_) forcing_->set_strength(strength);
-    watch_t0_ = t_now_;  // the watchdog looks from here (engine.cpp: not state)
+    // Not state: the first look after a resume passes (a state saved a few events before a
+    // look would otherwise be judged on those few events), later looks as in the run.
+    watch_t0_ = -EventTree::kNever;
     if (in_segment_) {   // as rebuild() and schedule() leave them
       horizon_ = horizon;
       build_calendar();

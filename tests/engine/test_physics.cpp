@@ -13,7 +13,9 @@
 namespace grangas {
 namespace {
 
-double mean(const std::vector<double>& x) { return std::accumulate(x.begin(), x.end(), 0.0) / x.size(); }
+double mean(const std::vector<double>& x) {
+  return std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+}
 double std_error(const std::vector<double>& x) {
   const double m = mean(x);
   double s = 0;
@@ -22,7 +24,9 @@ double std_error(const std::vector<double>& x) {
 }
 
 // Carnahan-Starling contact value and Enskog collision frequency (3D, sigma = m = 1).
-double chi_cs(double nu) { return (1 - nu / 2) / std::pow(1 - nu, 3); }
+double chi_cs(double nu) {
+  return (1 - nu / 2) / std::pow(1 - nu, 3);
+}
 
 // Elastic hard spheres at nu = 21.4 % started far from equilibrium (all speeds equal):
 // collision frequency and pressure must agree with Enskog-Carnahan-Starling, the speed
@@ -127,8 +131,12 @@ void check_heated(const Heated& h) {
   EXPECT_GT(s.collisions - s0.collisions, 10u * h.n);
 }
 
-TEST(EnginePhysics, HeatedGlobalKicks) { check_heated({}); }
-TEST(EnginePhysics, HeatedFewKicks) { check_heated({500, 0.1, 0.7, 20}); }
+TEST(EnginePhysics, HeatedGlobalKicks) {
+  check_heated({});
+}
+TEST(EnginePhysics, HeatedFewKicks) {
+  check_heated({500, 0.1, 0.7, 20});
+}
 
 // Same parameters, same numbers; another seed, other numbers.
 TEST(EnginePhysics, Reproducible) {
@@ -178,6 +186,20 @@ TEST(EnginePhysics, CollapseDetectorThrows) {
   EXPECT_THROW(eng.advance_to(1e6), CollapseError);
 }
 
+// The same with segments of N collisions (the unforced runs' re-sort schedule): the window
+// spans the segments, so 2^20 collisions are reached although every segment holds only 200.
+TEST(EnginePhysics, CollapseDetectorSpansCollisionCountedSegments) {
+  EngineParams p;
+  const uint32_t n = 200;
+  p.box_length = std::cbrt(n * M_PI / 6 / 0.3);
+  p.restitution = 1.0;
+  p.collapse_window = 1e9;
+  p.reorder_collisions = n;
+  Engine eng(p, lattice_positions(n, p.box_length), maxwellian_velocities(n, 1.0, 1));
+  EXPECT_THROW(eng.advance_to(1e6), CollapseError);
+  EXPECT_GT(eng.stats().rebuilds, 1000u);  // many segments ended on their count
+}
+
 }  // namespace
 }  // namespace grangas
 
@@ -221,8 +243,12 @@ void check_resume(uint32_t kicked) {
   EXPECT_GT(a.stats().collisions, stats.collisions + 1000);
 }
 
-TEST(EngineResume, GlobalKicksBitForBit) { check_resume(600); }
-TEST(EngineResume, FewKicksBitForBit) { check_resume(10); }
+TEST(EngineResume, GlobalKicksBitForBit) {
+  check_resume(600);
+}
+TEST(EngineResume, FewKicksBitForBit) {
+  check_resume(10);
+}
 
 }  // namespace
 }  // namespace grangas
