@@ -33,12 +33,18 @@ class SteadyProtocol final : public ProtocolDriver {
     saved.run.data_sets = now.run.data_sets;    // and the data sets may grow (run/extend.hpp)
     saved.engine.threads = now.engine.threads;  // so may the thread count (same results)
   }
-  void check_meaning(const ReplicaState& s, const Config& config, const RunPlan& plan,
+  void check_meaning(const ReplicaState& s, const Config& config, const RunPlan&,
                      uint32_t k) const override {
     // A checkpoint of another configuration is refused as such by the driver, not as nonsense.
     Config saved = parse_config(s.config_toml);
+    Config resumed = saved;
+    resumable(resumed, config);
+    if (!(resumed == config)) return;
+    // Checked against its own run (an extended run's checkpoints hold fewer data sets than the
+    // config now asks for; the driver extends them after the checks).
     saved.output = config.output;
-    if (saved == config) check_checkpoint_meaning(s, config, plan, k);
+    saved.engine.threads = config.engine.threads;
+    check_checkpoint_meaning(s, saved, make_plan(saved), k);
   }
   void adapt(ReplicaState& s, const Config& config) const override {
     extend_replica_state(s, config);

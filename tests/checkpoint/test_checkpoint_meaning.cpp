@@ -17,6 +17,7 @@
 #include "io/atomic_file.hpp"
 #include "run/checkpoint.hpp"
 #include "run/checkpoint_checks.hpp"
+#include "run/protocol.hpp"
 #include "run/run.hpp"
 
 namespace grangas {
@@ -203,6 +204,28 @@ TEST_F(Meaning, AStuckStateFallsBackToThePreviousCheckpoint) {
     throw StuckError("the event loop made no progress: test");
   };
   EXPECT_THROW(run_with_fallback(std::nullopt, previous, always, logger), StuckError);
+}
+
+}  // namespace
+}  // namespace grangas
+
+namespace grangas {
+namespace {
+
+// An extended run (`--resume DIR --set run.data_sets=M`) checks its checkpoints as strictly
+// as the run that wrote them: against their own configuration, not skipped because the data
+// sets asked for differ (the engine threads may differ as well).
+TEST_F(Meaning, AnExtendedRunChecksItsCheckpointsToo) {
+  Config extended = config_;
+  extended.run.data_sets = 4;
+  extended.engine.threads = 2;
+  const ProtocolDriver& proto = protocol_driver(extended);
+  const RunPlan plan = make_plan(extended);
+  EXPECT_NO_THROW(proto.check_meaning(good_, extended, plan, 0));
+  ReplicaState bad = good_;
+  bad.sets[1].temperature = 1e300;
+  bad.engine_state.clear();
+  EXPECT_THROW(proto.check_meaning(bad, extended, plan, 0), InputError);
 }
 
 }  // namespace
