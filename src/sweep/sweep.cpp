@@ -165,8 +165,9 @@ int run_sweep(const SweepSpec& spec, const SweepOptions& options) {
       try {
         write_sweep_table(options.out_dir, spec, rows);
       } catch (const std::exception&) {
-        // A full disk: the points go on (each keeps its own state); the table is written
-        // again at the end, and that failure is the sweep's one line.
+        // A table that cannot be written now (a full disk, say): the points go on (each keeps
+        // its own state); the table is written again at the end, and that failure is the
+        // sweep's one line.
       }
       if (!options.quiet) std::cerr << point_line(pt.name, rows[p], done, rows.size()) << '\n';
       report();

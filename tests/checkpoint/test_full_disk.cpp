@@ -103,8 +103,11 @@ TEST_F(FullDisk, EveryDiskSizeIsSuccessOrOneLine) {
   int ok = 0, full = 0;
   for (int kb = 60; kb <= 750; kb += 30) {
     SCOPED_TRACE(kb);
-    if (::mount("tmpfs", tiny_.c_str(), "tmpfs", 0, ("size=" + std::to_string(kb) + "k").c_str()))
-      GTEST_SKIP() << "mount(2) of a tmpfs refused: " << std::strerror(errno);
+    // Root could mount (the skip above): a refusal here, after sizes were checked, is a failure.
+    ASSERT_EQ(
+        ::mount("tmpfs", tiny_.c_str(), "tmpfs", 0, ("size=" + std::to_string(kb) + "k").c_str()),
+        0)
+        << "mount(2) of a tmpfs refused: " << std::strerror(errno);
     mounted_ = true;
     const fs::path log = dir_ / ("size" + std::to_string(kb) + ".log");
     const int code = run({GRANGAS_EXE, "run", cfg_.string(), "--out", (tiny_ / "run").string(),

@@ -108,6 +108,8 @@ def main(root):
     for page in pages:
         if page.startswith("docs/") and page not in seen:
             errors.append(f"{page}: not reachable from docs/index.md")
+    if "docs/index.md" not in links or len(seen) < 2:
+        errors.append("docs/index.md not found or links no page: nothing was checked")
     for e in errors:
         print(e)
     print(f"check_docs: {len(pages)} pages, {len(errors)} problems")

@@ -129,7 +129,8 @@ TEST(PlanChecks, AdvanceTargetsMustBeFiniteAndResolved) {
 // The model's engine bytes against Engine::bytes() of a real engine, heated (global kicks, 1
 // and 2 threads) and elastic, after a short run (so the kick and batch scratch exists). The
 // model's constants are the measured per-particle sizes rounded up: it may exceed the engine
-// by its rounding (a few %), never fall below it, and a model off by 30 % fails.
+// by its rounding (a few %), never fall below it, and a model off by 10 % fails (measured: 2.7-3.4
+// % over).
 TEST(PlanChecks, MemoryModelMatchesTheEngine) {
   for (const std::vector<std::string>& sets :
        {std::vector<std::string>{"system.n_particles=20000"},
@@ -146,7 +147,7 @@ TEST(PlanChecks, MemoryModelMatchesTheEngine) {
     std::printf("%s: engine %.1f, model %.1f bytes per particle\n", sets.back().c_str(), have / p.n,
                 model / p.n);
     EXPECT_GE(model, have) << sets.back();
-    EXPECT_LE(model, 1.3 * have) << sets.back();
+    EXPECT_LE(model, 1.1 * have) << sets.back();
   }
 }
 

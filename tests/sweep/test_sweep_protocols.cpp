@@ -34,10 +34,6 @@ checkpoint_seconds = 0.001
 )";
 const char* kPoints[] = {"restitution=0.5", "restitution=0.7"};
 
-nlohmann::json json_of(const fs::path& file) {
-  return nlohmann::json::parse(slurp(file));
-}
-
 class SweepProtocols : public SweepFixture {
  protected:
   SweepProtocols() : SweepFixture(kCoolingSweep) {}
@@ -53,7 +49,7 @@ class SweepProtocols : public SweepFixture {
            {"cooling.json", "summary.json", "replica-1/cooling.json", "replica-1/final.h5"})
         EXPECT_TRUE(fs::exists(out / p / f)) << p << "/" << f;
       EXPECT_FALSE(fs::exists(out / p / "results.h5")) << p << ": the steady loop ran";
-      EXPECT_EQ(json_of(out / p / "summary.json")["status"], "ok") << p;
+      EXPECT_EQ(read_json(out / p / "summary.json")["status"], "ok") << p;
     }
     return csv;
   }
@@ -68,7 +64,7 @@ TEST_F(SweepProtocols, CoolingPointsSucceedOnEveryPathWithTheSameOutputs) {
   ASSERT_EQ(run(j2, dir_ / "jobs.log"), 0) << slurp(dir_ / "jobs.log");
   EXPECT_EQ(expect_cooling_points(jobs), csv);
   for (const char* p : kPoints)
-    EXPECT_EQ(json_of(jobs / p / "cooling.json"), json_of(serial / p / "cooling.json")) << p;
+    EXPECT_EQ(read_json(jobs / p / "cooling.json"), read_json(serial / p / "cooling.json")) << p;
   // Slurm: a task runs one point with `grangas run`; the sweep collects it and runs the rest.
   const fs::path slurm = dir_ / "slurm";
   ASSERT_EQ(run({GRANGAS_EXE, "sweep", "--slurm", spec_.string(), "--out", slurm.string()},
@@ -86,7 +82,7 @@ TEST_F(SweepProtocols, CoolingPointsSucceedOnEveryPathWithTheSameOutputs) {
   ASSERT_EQ(run(under_mpirun(sweep_args(ranks)), dir_ / "mpi.log"), 0) << slurp(dir_ / "mpi.log");
   EXPECT_EQ(expect_cooling_points(ranks), csv);
   for (const char* p : kPoints)
-    EXPECT_EQ(json_of(ranks / p / "cooling.json"), json_of(serial / p / "cooling.json")) << p;
+    EXPECT_EQ(read_json(ranks / p / "cooling.json"), read_json(serial / p / "cooling.json")) << p;
 }
 
 TEST_F(SweepProtocols, CoolingThroughMpirunEqualsTheSerialRun) {
@@ -104,12 +100,12 @@ TEST_F(SweepProtocols, CoolingThroughMpirunEqualsTheSerialRun) {
             0)
       << slurp(dir_ / "b.log");
   // Bit for bit: the same JSON numbers (cooling.json holds no wall-clock field).
-  EXPECT_EQ(json_of(b / "cooling.json"), json_of(a / "cooling.json"));
+  EXPECT_EQ(read_json(b / "cooling.json"), read_json(a / "cooling.json"));
   for (const char* r : {"replica-0", "replica-1"})
-    EXPECT_EQ(json_of(b / r / "cooling.json"), json_of(a / r / "cooling.json")) << r;
+    EXPECT_EQ(read_json(b / r / "cooling.json"), read_json(a / r / "cooling.json")) << r;
   EXPECT_EQ(h5_datasets(b / "replica-1" / "final.h5"), h5_datasets(a / "replica-1" / "final.h5"));
   EXPECT_FALSE(fs::exists(b / "results.h5"));
-  EXPECT_EQ(json_of(b / "summary.json")["analysis"], json_of(a / "summary.json")["analysis"]);
+  EXPECT_EQ(read_json(b / "summary.json")["analysis"], read_json(a / "summary.json")["analysis"]);
 }
 
 TEST_F(SweepProtocols, ARerunRetriesAFailedPoint) {
@@ -123,7 +119,7 @@ TEST_F(SweepProtocols, ARerunRetriesAFailedPoint) {
       << "\n";
   fs::remove(p / "cooling.json");
   ASSERT_EQ(run(sweep_args(out), dir_ / "again.log"), 0) << slurp(dir_ / "again.log");
-  EXPECT_EQ(json_of(p / "summary.json")["status"], "ok");
+  EXPECT_EQ(read_json(p / "summary.json")["status"], "ok");
   EXPECT_TRUE(fs::exists(p / "cooling.json"));
   EXPECT_EQ(slurp(out / "sweep.csv"), csv);
 }
