@@ -281,11 +281,19 @@ void H5mdWriter::append(const Snapshot& snap, int64_t step) {
   const void* rows[kNGrowing] = {&step, &snap.time, edges, p.data(), v.data(), engine_order.data()};
   const int64_t types[kNGrowing] = {H5T_NATIVE_INT64,  H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE,
                                     H5T_NATIVE_DOUBLE, H5T_NATIVE_DOUBLE, H5T_NATIVE_UINT32};
-  // The frame's space first: a full disk is refused here, before HDF5 writes anything.
-  if (!m.in_memory)
-    reserve_space(m.file.get(),
-                  kMetadataReserve + m.n * (6 * sizeof(double) + 2 * sizeof(uint32_t)),
-                  m.part.string());
+  // The frame's space first: a full disk is refused here, before HDF5 writes anything. HDF5
+  // writes whole chunks, so each dataset's row is rounded up to its chunks (as created above);
+  // the first frame also writes the ids (int64).
+  if (!m.in_memory) {
+    auto chunked = [n = hsize_t(m.n)](hsize_t chunk, std::size_t bytes) {
+      const hsize_t c = std::min<hsize_t>(n, chunk);
+      return std::size_t((n + c - 1) / c * c) * bytes;
+    };
+    const std::size_t frame = 2 * chunked(kChunkParticles, 3 * sizeof(double)) +
+                              chunked(4 * kChunkParticles, sizeof(uint32_t)) +
+                              (m.frames == 0 ? m.n * sizeof(int64_t) : 0);
+    reserve_space(m.file.get(), kMetadataReserve + frame, m.part.string());
+  }
   m.broken = true;
   if (m.frames == 0) {
     write_fixed_i64(m.file.get(), all("id"), std::vector<int64_t>(sorted.begin(), sorted.end()));
