@@ -33,18 +33,25 @@ def _walk(f):
     return curves, scalars
 
 
+class _NoSuchCurve(KeyError):
+    """A name that a readable results.h5 does not hold (not damage)."""
+
+
 @contextmanager
 def _open(path):
-    """results.h5 open for reading; a missing, truncated or damaged file (h5py's OSError, also
-    from a damaged dataset read inside the block) is an InputError naming it, as `grangas
-    figures` refuses it."""
+    """results.h5 open for reading; a missing, truncated or damaged file is an InputError
+    naming it, as `grangas figures` refuses it. Damage shows up in h5py as OSError, but a
+    flipped byte in an object header also gives KeyError, ValueError, AttributeError or
+    MemoryError from inside the block, so all of them are the file's fault here."""
     try:
         with h5py.File(path, "r") as f:
             yield f
-    except (OSError, RuntimeError) as e:
+    except (InputError, _NoSuchCurve):
+        raise
+    except Exception as e:  # noqa: BLE001 -- see above; the type and message are kept
         why = " ".join(str(e).split()) or type(e).__name__
         raise InputError(f"'{path}' cannot be read as results.h5 (truncated or damaged?): "
-                         f"{why}") from None
+                         f"{type(e).__name__}: {why}") from None
 
 
 def curve_names(path):
@@ -58,7 +65,7 @@ def _resolve(names, name):
     hits = [n for n in names if n.rsplit("/", 1)[-1] == name]
     if len(hits) == 1:
         return hits[0]
-    raise KeyError(f"no curve '{name}' in results.h5" + (f" (ambiguous: {hits})" if hits else
+    raise _NoSuchCurve(f"no curve '{name}' in results.h5" + (f" (ambiguous: {hits})" if hits else
                                                           f"; curves: {', '.join(names)}"))
 
 
@@ -78,8 +85,15 @@ def _curve(f, name):
     group = name.rsplit("/", 1)[0] if "/" in name else ""
     axis_name, axis = _axis(f, group or "/", g)
     attrs = {k: (_text(v) if isinstance(v, (bytes, str)) else v) for k, v in g.attrs.items()}
-    return Curve(name, axis_name, axis, g["mean"][()], g["std"][()], g["per_set"][()],
-                 g["count"][()], attrs)
+    c = Curve(name, axis_name, axis, g["mean"][()], g["std"][()], g["per_set"][()],
+              g["count"][()], attrs)
+    n = len(c.axis)
+    shapes = {"mean": c.mean.shape, "std": c.std.shape, "count": c.count.shape}
+    if c.per_set.ndim != 2 or c.per_set.shape[1] != n or any(v != (n,) for v in shapes.values()):
+        # a damaged header can change one shape and leave the others readable
+        raise ValueError(f"curve '{name}': axis of {n} values but per_set {c.per_set.shape}, "
+                         + ", ".join(f"{k} {v}" for k, v in shapes.items()))
+    return c
 
 
 def read_curve(path, name):
@@ -107,40 +121,3 @@ def numeric_datasets(path):
 def read_scalars(path):
     with _open(path) as f:
         return {n: f[n][()].item() for n in _walk(f)[1] if f[n].dtype.kind in "iufb"}
-
-
-def to_xarray(path):
-    import xarray as xr
-    data, coords = {}, {}
-    with _open(path) as f:
-        names, scalars = _walk(f)
-        for name in names:
-            c = _curve(f, name)
-            group = name.rsplit("/", 1)[0]
-            dim = f"{group}/{c.axis_name}" if c.axis_name else f"{name}/index"
-            coords.setdefault(dim, c.axis)
-            if len(coords[dim]) != len(c.mean):  # same name, other length: own index
-                dim = f"{name}/index"
-                coords[dim] = np.arange(len(c.mean))
-            sets = f"{name}/data_set"
-            keep = {k: v for k, v in c.attrs.items() if k in ("quantity", "units", "equation")}
-            data[name] = xr.Variable((dim,), c.mean, attrs=keep)
-            data[name + "_std"] = xr.Variable((dim,), c.std, attrs=keep)
-            data[name + "_per_set"] = xr.Variable((sets, dim), c.per_set, attrs=keep)
-        attrs = {n: f[n][()].item() for n in scalars if f[n].dtype.kind in "iufb"}
-    return xr.Dataset(data, coords=coords, attrs=attrs)
-
-
-def per_set_frame(path):
-    import pandas as pd
-    cols = {}
-    with _open(path) as f:
-        for name in _walk(f)[0]:
-            if not name.startswith("data_sets/"):
-                continue
-            per = f[name]["per_set"][()]
-            if per.ndim == 2 and per.shape[1] == 1:
-                cols[name.split("/", 1)[1]] = per[:, 0]
-    frame = pd.DataFrame(cols)
-    frame.index.name = "data_set"
-    return frame

@@ -16,7 +16,7 @@ from pathlib import Path
 from ._core import core
 from .config import Config, _overrides
 from .progress import make_reporter
-from . import results
+from . import results, tables
 
 __all__ = ["Run", "analyze", "load", "run", "resume"]
 
@@ -156,13 +156,13 @@ class Run:
         return results.read_scalars(self.results_file)
 
     def to_xarray(self):
-        """Every curve as an xarray.Dataset: <group>/<name> (mean), _std, _per_set (data_set x
-        axis), on their axes as coordinates; attrs carry quantity, units, equation."""
-        return results.to_xarray(self.results_file)
+        """Every quantity of results.h5 as one xarray.Dataset on a shared ``data_set``
+        dimension (grangas.tables)."""
+        return tables.to_xarray(self.results_file)
 
     def to_dataframe(self):
-        """One row per data set: time, temperature, ... (the per-data-set scalars)."""
-        return results.per_set_frame(self.results_file)
+        """One row per data set: every per-data-set quantity of results.h5 (grangas.tables)."""
+        return tables.to_dataframe(self.results_file)
 
     def universe(self, replica=None, **kwargs):
         """trajectory.h5 as an MDAnalysis Universe (reduced units kept); `replica` picks one of

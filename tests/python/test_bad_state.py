@@ -135,3 +135,30 @@ def test_a_damaged_results_file_is_named(finished, tmp_path, damage):
         with pytest.raises(grangas.InputError, match="results.h5") as e:
             read()
         assert "\n" not in str(e.value)
+
+
+def test_a_byte_flipped_results_file_is_named(finished, tmp_path):
+    """One byte flipped in the object header of distribution/f/mean (found through h5py, so the
+    test follows the layout): h5py then fails with OSError, KeyError, ValueError,
+    AttributeError or MemoryError depending on the byte. Each reader either reads the file or
+    raises InputError naming it; never anything else (before, only OSError was named)."""
+    import h5py
+    d = copy(finished, tmp_path)
+    run = grangas.load(d)
+    h5 = d / "results.h5"
+    data = h5.read_bytes()
+    with h5py.File(h5, "r") as f:
+        header = h5py.h5o.get_info(f["distribution/f/mean"].id).addr
+    refused = 0
+    for offset in range(header, header + 64, 4):  # 16 flips, ~3 s
+        flipped = bytearray(data)
+        flipped[offset] ^= 0xFF
+        h5.write_bytes(bytes(flipped))
+        for read in (run.curves, lambda: run.curve("distribution/f"), run.to_xarray,
+                     run.scalars):  # to_dataframe reads through to_xarray
+            try:
+                read()
+            except grangas.InputError as e:
+                assert "results.h5" in str(e) and "\n" not in str(e), offset
+                refused += 1
+    assert refused > 0  # the header's bytes matter: some flips are refused

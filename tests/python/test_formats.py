@@ -123,7 +123,7 @@ def test_gsd_round_trip(run, tmp_path):
 
 def test_xarray_coordinates(run):
     ds = run.to_xarray()
-    c = ds["distribution/f"].coords["distribution/c"].values
+    c = ds["distribution_f"].coords["c"].values
     assert np.array_equal(c, run.curve("distribution/f").axis)
-    assert ds["sonine/orthogonality"].dims == ("sonine/k",)
-    assert ds["distribution/f"].attrs.get("equation")
+    assert ds["sonine_orthogonality_mean"].dims == ("k",)
+    assert ds["distribution_f"].attrs.get("equation")

@@ -143,9 +143,9 @@ def test_load_curves_xarray_dataframe(tiny, tmp_path):
     with pytest.raises(KeyError):
         r.curve("no_such_curve")
     ds = r.to_xarray()
-    assert "distribution/f" in ds and ds["distribution/f"].dims == ("distribution/c",)
-    assert np.array_equal(ds["distribution/c"].values, f.axis)
-    assert ds["distribution/f_per_set"].shape == (3, len(f.axis))
+    assert ds.distribution_f.dims == ("data_set", "c")
+    assert np.array_equal(ds["c"].values, f.axis)
+    assert np.array_equal(ds.distribution_f.values, f.per_set)
     df = r.to_dataframe()
     assert len(df) == 3 and "temperature" in df and "time" in df
     # data_sets/temperature is Eq. 6 at the data-set instants: the summary's temperature.snapshot
