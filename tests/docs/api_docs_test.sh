@@ -13,5 +13,7 @@ test -s "$out/python/python.html"
 grep -q 'grangas.Config' "$out/python/python.html"  # autodoc found the package, not an empty page
 doxygen "$out/Doxyfile"
 test -s "$out/cpp/html/index.html"
-ls "$out/cpp/html" | grep -q 'classgrangas_1_1Engine.html'  # the engine's class page exists
+# the engine's class page exists (not `ls | grep -q`: grep's early exit is ls's SIGPIPE,
+# which pipefail turned into a failure now and then)
+test -s "$out/cpp/html/classgrangas_1_1Engine.html"
 echo "API reference: $out/python/index.html, $out/cpp/html/index.html"
