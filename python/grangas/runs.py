@@ -15,6 +15,7 @@ from pathlib import Path
 
 from ._core import core
 from .config import Config, _overrides
+from .estimate import _with_estimates
 from .progress import make_reporter
 from . import results, tables
 
@@ -66,8 +67,10 @@ class Run:
 
     @property
     def summary(self):
-        """summary.json as a dict (read again when the file changes)."""
-        return self._cached("summary.json", _read_json)
+        """summary.json as a dict (read again when the file changes); every entry with a mean
+        and an error (``summary["sonine"]["a2"]``) is an :class:`Estimate`: that dict, and a
+        number that prints as ``0.0383 ± 0.0021``."""
+        return self._cached("summary.json", lambda p: _with_estimates(_read_json(p)))
 
     def _cached(self, name, read):
         """read(path) of a file of the run, kept until the file's size or time changes."""
