@@ -4,7 +4,9 @@
 // ranks through run_replica_in); each checkpoints itself, so a run resumes replica by replica.
 #include "run/run.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
@@ -15,6 +17,7 @@
 #include <mutex>
 #include <optional>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "core/errors.hpp"
@@ -36,20 +39,39 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// run.log, shared by the replicas of this process (one line at a time).
+// run.log, shared by the replicas of this process (one line at a time). Opened with O_NOFOLLOW
+// at every start, so a link put in place of run.log after the lock was taken is refused, not
+// followed; a line that cannot be written (a full disk) is dropped, as the checkpoints matter.
 class RunLog {
  public:
-  RunLog(const fs::path& file, bool echo) : out_(file, std::ios::app), echo_(echo) {}
+  RunLog(const fs::path& file, bool echo) : echo_(echo) {
+    fd_ = ::open(file.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0 && errno == ELOOP)
+      throw InputError(
+          fmt::format("'{}' is a symbolic link; grangas writes no file through a "
+                      "link (remove it)",
+                      file.string()));
+    if (fd_ < 0)
+      throw std::system_error(errno, std::generic_category(), "cannot open " + file.string());
+  }
+  RunLog(const RunLog&) = delete;
+  RunLog& operator=(const RunLog&) = delete;
+  ~RunLog() { ::close(fd_); }
   void operator()(const std::string& line) {
     std::lock_guard<std::mutex> lock(mu_);
-    out_ << line << '\n';
-    out_.flush();
+    const std::string text = line + '\n';
+    for (size_t off = 0; off < text.size();) {
+      const ssize_t n = ::write(fd_, text.data() + off, text.size() - off);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      off += size_t(n);
+    }
     if (echo_) std::cerr << line << '\n';
   }
 
  private:
   std::mutex mu_;
-  std::ofstream out_;
+  int fd_ = -1;
   bool echo_;
 };
 
@@ -319,6 +341,10 @@ PoolOutcome finish_run(const Config& config, const fs::path& dir, bool quiet) {
   }
   return protocol_driver(config).pool(config, plan, reps, dir,
                                       [&](const std::string& s) { log(s); });
+}
+
+void append_run_log(const fs::path& dir, const std::string& line) {
+  RunLog(dir / "run.log", false)(line);
 }
 
 }  // namespace grangas

@@ -60,6 +60,8 @@ void prepare_run_dir(const Config& config, const std::filesystem::path& dir);
 // DIR/run.log (and stderr unless quiet).
 ReplicaState run_replica_in(const Config& config, const std::filesystem::path& dir,
                             uint32_t replica, bool quiet);
+// Appends `line` to DIR/run.log (never through a link), as the run's own lines are.
+void append_run_log(const std::filesystem::path& dir, const std::string& line);
 // Pools the finished replicas of DIR (from their final checkpoints) into summary.json and
 // results.h5.
 PoolOutcome finish_run(const Config& config, const std::filesystem::path& dir, bool quiet);

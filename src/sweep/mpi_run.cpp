@@ -8,8 +8,10 @@
 
 #include "io/run_dir_lock.hpp"
 #include "run/protocol.hpp"
+#include "run/run.hpp"
 #include "run/stop.hpp"
 #include "sweep/mpi_schedule.hpp"
+#include "sweep/point_run.hpp"
 #include "sweep/sweep_table.hpp"
 
 namespace grangas {
@@ -19,14 +21,15 @@ namespace {
 namespace fs = std::filesystem;
 
 // Runs body on every rank; an error on any rank is printed and ends all ranks (a rank that
-// simply returned would leave the others waiting for it).
+// simply returned would leave the others waiting for it) with the exit code the serial
+// command gives for it (2 for bad input such as a locked directory; mpirun passes it on).
 template <class F>
 int guarded(MpiTransport& t, F body) {
   try {
     return body();
   } catch (const std::exception& e) {
     std::cerr << fmt::format("grangas: error: rank {}: {}\n", t.rank(), e.what());
-    t.abort(1);
+    t.abort(exit_code_of(e));
   }
 }
 
@@ -46,10 +49,12 @@ int run_replicas_mpi(const Config& config, const RunOptions& options) {
     const int sig = schedule_runs(t, runs, [&](size_t, const PointOutcome& o) { outcome = o; });
     if (t.rank() != 0) return sig ? interrupted_exit_code(sig) : kExitOk;
     if (sig != 0 && outcome.status == "pending") {
-      std::cerr << fmt::format(
-          "grangas: interrupted by {}; checkpoints written; resume with: mpirun ... grangas run "
-          "--resume {}\n",
+      const std::string line = fmt::format(
+          "interrupted by {}; checkpoints written; resume with: mpirun ... grangas run "
+          "--resume {}",
           signal_name(sig), options.out_dir);
+      append_run_log(options.out_dir, line);  // its last line, as a serial run's says
+      std::cerr << "grangas: " << line << '\n';
       return interrupted_exit_code(sig);
     }
     if (outcome.status == "ok" && options.print_summary && !options.quiet)

@@ -12,6 +12,7 @@
 #include "checkpoint/process_util.hpp"
 #include "core/errors.hpp"
 #include "io/run_dir_lock.hpp"
+#include "run/run.hpp"
 
 namespace grangas {
 namespace {
@@ -243,6 +244,19 @@ TEST_F(Locks, ASecondSweepIntoTheSameDirectoryIsRefused) {
   const std::string csv = slurp(out / "sweep.csv");
   EXPECT_EQ(csv.find("failed"), std::string::npos) << csv;
   EXPECT_FALSE(fs::exists(out / kLockFile));
+}
+
+// run.log is opened with O_NOFOLLOW each time a line is added, so a link put in its place after
+// the directory was checked is refused (InputError), and its target is left as it was.
+TEST_F(Locks, RunLogIsNeverWrittenThroughALinkMadeLater) {
+  const fs::path target = dir_ / "elsewhere.txt";
+  std::ofstream(target) << "not grangas's\n";
+  fs::create_symlink(target, dir_ / "run.log");
+  EXPECT_THROW(append_run_log(dir_, "a line"), InputError);
+  EXPECT_EQ(slurp(target), "not grangas's\n");
+  fs::remove(dir_ / "run.log");
+  append_run_log(dir_, "a line");
+  EXPECT_EQ(slurp(dir_ / "run.log"), "a line\n");
 }
 
 }  // namespace

@@ -2,13 +2,15 @@
 // one under `mpirun -np 2` agree byte for byte; a failing point is recorded and the others finish;
 // an interrupted sweep continues without redoing finished points; bad input exits 2 and writes
 // nothing; --slurm prepares points that `grangas run` accepts; replicas pool their data sets
-// and give the same run on threads and on MPI ranks.
+// and give the same run on threads and on MPI ranks; under mpirun a locked directory is exit 2
+// and a SIGTERM to mpirun leaves checkpoints that resume to the uninterrupted run.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 
 #include <cerrno>
 #include <cstdlib>
 
+#include "io/run_dir_lock.hpp"
 #include "sweep/sweep_fixture.hpp"
 
 namespace grangas {
@@ -235,6 +237,63 @@ TEST_F(Sweep, MpiRunRefusesWhatTheSerialRunRefuses) {
   EXPECT_NE(first, std::string::npos) << log;
   EXPECT_EQ(log.find("grangas: error:", first + 1), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A sweep directory held by another process is bad input under mpirun too: exit 2 (rank 0's
+// InputError is passed to MPI_Abort, which mpirun returns), one line, and nothing run.
+TEST_F(Sweep, MpiSweepIntoALockedDirectoryExitsTwo) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
+  const fs::path out = dir_ / "out";  // a sweep directory another sweep holds
+  fs::create_directories(out);
+  fs::copy_file(spec_, out / "sweep.toml");
+  RunDirLock held(out);
+  EXPECT_EQ(run(under_mpirun(sweep_args(out), 2), dir_ / "mpi.log"), 2) << slurp(dir_ / "mpi.log");
+  const std::string log = slurp(dir_ / "mpi.log");
+  const size_t first = log.find("grangas: error: rank 0: ");
+  EXPECT_NE(first, std::string::npos) << log;
+  EXPECT_NE(log.find("is in use by grangas process " + std::to_string(::getpid())),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("grangas: error:", first + 1), std::string::npos) << log;
+  for (const char* p : kPoints) EXPECT_FALSE(fs::exists(out / p)) << p;
+}
+
+// SIGTERM to mpirun: Open MPI forwards it to the ranks, which write their checkpoints and stop
+// (rank 0 says so); mpirun itself then exits 1, whatever the ranks return (orterun's signal
+// handler sets its exit status to 1 before it ends the job; docs/sweep.md). The checkpoints
+// resume under mpirun to the run that was never interrupted, bit for bit.
+TEST_F(Sweep, SigtermToMpirunLeavesCheckpointsThatResume) {
+  if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
+  const fs::path cfg = dir_ / "long.toml";
+  // ~10^5 collisions per replica: a second, so the signal sent at the first checkpoint (a few
+  // ms in) arrives mid-run on any machine.
+  std::ofstream(cfg) << "[system]\nn_particles = 1000\n[run]\nequilibration = 10\n"
+                        "data_sets = 16\ndata_set_interval = 10\nreplicas = 2\n"
+                        "[measure]\ncorrelations = false\n[output]\ncheckpoint_seconds = 0.001\n";
+  const fs::path ref = dir_ / "ref", out = dir_ / "out";
+  ASSERT_EQ(run({GRANGAS_EXE, "run", cfg.string(), "--out", ref.string(), "-q"}, dir_ / "ref.log"),
+            0)
+      << slurp(dir_ / "ref.log");
+  std::vector<std::string> cmd =
+      under_mpirun({GRANGAS_EXE, "run", cfg.string(), "--out", out.string(), "-q"}, 2);
+  const pid_t pid = spawn(cmd, dir_ / "mpi.log");  // `exec mpirun`: pid is mpirun's
+  const bool started = wait_for_file(out / "replica-1" / "checkpoint.bin", pid, 60);
+  if (started) ::kill(pid, SIGTERM);
+  const int code = wait_exit(pid);
+  const std::string log = slurp(dir_ / "mpi.log");
+  ASSERT_TRUE(started) << log;
+  EXPECT_EQ(code, 1) << log;  // Open MPI's, not grangas's: see above
+  EXPECT_NE(log.find("interrupted by SIGTERM; checkpoints written"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  const std::string run_log = slurp(out / "run.log");  // its last line says so, as serially
+  EXPECT_NE(run_log.rfind("\ninterrupted by SIGTERM; checkpoints written"), std::string::npos)
+      << run_log;
+  ASSERT_EQ(run(under_mpirun({GRANGAS_EXE, "run", "--resume", out.string(), "-q"}, 2),
+                dir_ / "resume.log"),
+            0)
+      << slurp(dir_ / "resume.log");
+  EXPECT_EQ(physics(out / "summary.json"), physics(ref / "summary.json"));
+  EXPECT_EQ(h5_datasets(out / "results.h5"), h5_datasets(ref / "results.h5"));
 }
 
 }  // namespace
