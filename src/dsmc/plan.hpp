@@ -12,10 +12,16 @@
 //     (theory::maxwell_cooling_rate), so F = zeta T / 2 is the exact steady strength.
 // The run starts from a Maxwellian at the target T with this F and lets T settle (no F
 // refinement): the settled T differs from the target only by the error of the theory's zeta.
+//
+// Mixtures (hard spheres): tau = 1 / sum_s x_s sum_t nu_st and F = heated_strength(T) of the
+// Maxwellian-approximation theory (theory/mixture.hpp) at the species temperatures gamma_s T
+// of the heated state (forced) or of the homogeneous cooling state (cooling protocol); the
+// start is a Maxwellian at one T for every species (engine/initial_state.hpp).
 #pragma once
 #include <cstdint>
 #include <string>
 
+#include "dsmc/mixture.hpp"
 #include "dsmc/solver.hpp"
 #include "io/config.hpp"
 
@@ -35,14 +41,23 @@ struct DsmcPlan {
   uint64_t equilibration_steps = 0, steps_per_set = 0;
   double data_set_interval = 0;  // steps_per_set x dt (time units)
   std::string note;
+  DsmcMixture mixture;               // empty: the one-species gas
+  std::vector<double> ratio_theory;  // gamma_s = T_s / T of the theory (mixtures)
+  theory::MixtureState mixture_state() const {
+    return dsmc::mixture_state(mixture, volume_fraction);
+  }
 };
 
 const char* kernel_name(Kernel k);
 DsmcPlan make_dsmc_plan(const Config& c);
+// The same for a mixture (an empty one: the plan above). Throws InputError for what the DSMC
+// cannot run (the Maxwell kernel with species; a mixture theory cannot describe).
+DsmcPlan make_dsmc_plan(const Config& c, const DsmcMixture& mixture);
 SolverParams solver_params(const DsmcPlan& plan, const Config& c);
 
 // Collision frequency per particle and cooling rate of the plan's kernel at temperature t, with
-// the first-Sonine a2 factors for hard spheres (theory/enskog.hpp) and exact for Maxwell.
+// the first-Sonine a2 factors for hard spheres (theory/enskog.hpp) and exact for Maxwell; for a
+// mixture sum_s x_s sum_t nu_st and sum_s x_s zeta_s gamma_s at T_s = gamma_s t.
 double plan_collision_frequency(const DsmcPlan& plan, double t);
 double plan_cooling_rate(const DsmcPlan& plan, double t);
 

@@ -10,8 +10,9 @@
 
 #include "core/errors.hpp"
 #include "core/wall_clock.hpp"
-#include "io/protocol.hpp"
+#include "dsmc/mixture.hpp"
 #include "engine/initial_state.hpp"
+#include "io/protocol.hpp"
 
 namespace grangas::dsmc {
 
@@ -27,11 +28,17 @@ MeasureConfig velocity_only(const MeasureConfig& m) {
 }  // namespace
 
 DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
+  return simulate_dsmc_mixture(config, DsmcMixture{}, cb);
+}
+
+DsmcResult simulate_dsmc_mixture(const Config& config, const DsmcMixture& mixture,
+                                 const Callbacks& cb) {
   const auto wall0 = std::chrono::steady_clock::now();
   auto log = [&](const std::string& s) {
     if (cb.log) cb.log(s);
   };
-  const DsmcPlan plan = make_dsmc_plan(config);
+  const DsmcPlan plan = make_dsmc_plan(config, mixture);
+  const bool mix = !plan.mixture.empty();
   if (plan.n > 0xFFFFFFF0u) throw InputError("system.n_particles is too large for the DSMC");
   const uint32_t data_sets = uint32_t(config.run.data_sets);
   const double total_steps = double(plan.equilibration_steps + data_sets * plan.steps_per_set);
@@ -39,8 +46,14 @@ DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
     if (cb.progress) cb.progress(done, total_steps, s);
   };
 
+  std::vector<uint8_t> labels = mix ? species_labels(plan.mixture.counts) : std::vector<uint8_t>{};
+  const std::vector<double> masses = particle_masses(labels, plan.mixture.species);
+  std::vector<double> species_mass;
+  for (const auto& sp : plan.mixture.species) species_mass.push_back(sp.mass);
   Solver solver(solver_params(plan, config),
-                maxwellian_velocities(plan.n, plan.temperature, config.run.seed));
+                mix ? maxwellian_velocities(plan.n, plan.temperature, config.run.seed, masses)
+                    : maxwellian_velocities(plan.n, plan.temperature, config.run.seed),
+                std::move(labels));
   log(fmt::format(
       "grangas dsmc: kernel {}, N = {}, nu = {:.6g} (n = {:.6g}, chi = {:.6g}), e = {}, "
       "seed = {}",
@@ -94,8 +107,15 @@ DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
     s.injected_rate = (b.injected_energy - a.injected_energy) / (n * dt);
     s.dissipated_rate = (b.dissipated_energy - a.dissipated_energy) / (n * dt);
     s.momentum = norm(solver.momentum());
+    if (mix) {
+      const SpeciesMoments sm =
+          species_moments(solver.velocities(), solver.species(), species_mass);
+      s.species_temperature = sm.temperature;
+      s.species_a2 = sm.a2;
+    } else {
+      r.sampler.add(solver.snapshot(plan.box_length));
+    }
     r.sets.push_back(s);
-    r.sampler.add(solver.snapshot(plan.box_length));
     progress(double(plan.equilibration_steps + (k + 1) * plan.steps_per_set),
              fmt::format("T = {:.4f}", s.temperature));
   }

@@ -21,6 +21,8 @@ struct SetRecord {
   double collision_frequency = 0;                 // collisions per particle per unit time
   double injected_rate = 0, dissipated_rate = 0;  // energy per particle per unit time
   double momentum = 0;                            // |total momentum|
+  // Mixtures: T_s and a2_s of each species at the data-set time (dsmc/mixture.hpp).
+  std::vector<double> species_temperature, species_a2;
 };
 
 struct DsmcResult {
@@ -43,6 +45,10 @@ struct Callbacks {
 // tables; [engine] and forcing.kick_interval / kicked / refine do not apply). Throws InputError
 // for a configuration DSMC cannot run.
 DsmcResult simulate_dsmc(const Config& config, const Callbacks& callbacks = {});
+// The same for a mixture (an empty one: the call above). Its data sets record T_s and a2_s; the
+// Sampler's one-species measurements (f(c), a_k of the whole gas) are not taken.
+DsmcResult simulate_dsmc_mixture(const Config& config, const DsmcMixture& mixture,
+                                 const Callbacks& callbacks = {});
 
 // summary.json of a finished simulation (also stored in DsmcResult::summary).
 nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r);

@@ -20,13 +20,27 @@ namespace {
 constexpr uint32_t kShuffleSlot = 0xFFFFFFFFu;
 }  // namespace
 
-Solver::Solver(const SolverParams& p, std::vector<Vec3> velocities)
-    : p_(p), n_(uint32_t(velocities.size())), v_(std::move(velocities)) {
+Solver::Solver(const SolverParams& p, std::vector<Vec3> velocities, std::vector<uint8_t> species)
+    : p_(p), n_(uint32_t(velocities.size())), v_(std::move(velocities)), sp_(std::move(species)) {
   if (n_ < 2) throw std::invalid_argument("DSMC needs at least 2 particles");
   if (!(p_.dt > 0)) throw std::invalid_argument("DSMC time step must be > 0");
   if (p_.group_size < 2) throw std::invalid_argument("DSMC group size must be >= 2");
+  const SolverMixture& mx = p_.mixture;
+  if (mx.empty() != sp_.empty() || (!sp_.empty() && sp_.size() != n_))
+    throw std::invalid_argument("DSMC: a mixture needs one species per velocity, none without");
+  if (!mx.empty()) {
+    const size_t k = mx.pairs.k;
+    if (mx.mass.size() != k || mx.inv_mass.size() != k || mx.pairs.weight.size() != k * k ||
+        mx.pairs.kick.size() != k * k || mx.pairs.loss.size() != k * k || k > 256)
+      throw std::invalid_argument("DSMC: the mixture's tables must be K and K x K");
+    for (uint8_t s : sp_)
+      if (s >= k) throw std::invalid_argument("DSMC: a particle's species is not in the mixture");
+  }
   groups_ = (n_ + p_.group_size - 1) / p_.group_size;
-  for (const Vec3& u : v_) ke_ += 0.5 * norm2(u);
+  for (uint32_t i = 0; i < n_; ++i) {
+    ke_ += 0.5 * (mass_of(i) * norm2(v_[i]));
+    total_mass_ += mass_of(i);
+  }
 }
 
 uint32_t Solver::group_begin(uint32_t b) const {
@@ -75,7 +89,14 @@ void Solver::collide() {
         partner[b] = rs.below(i - b + 1);
         __builtin_prefetch(&v_[partner[b]], 1);
       }
-      for (uint32_t b = 0; b < batch; ++b, --i) std::swap(v_[i], v_[partner[b]]);
+      if (sp_.empty()) {
+        for (uint32_t b = 0; b < batch; ++b, --i) std::swap(v_[i], v_[partner[b]]);
+      } else {
+        for (uint32_t b = 0; b < batch; ++b, --i) {
+          std::swap(v_[i], v_[partner[b]]);
+          std::swap(sp_[i], sp_[partner[b]]);
+        }
+      }
     }
   }
   CollisionStep cs;
@@ -83,11 +104,13 @@ void Solver::collide() {
   cs.restitution = p_.restitution;
   cs.rate_prefactor = p_.rate_prefactor;
   cs.dt = p_.dt;
+  cs.mixture = sp_.empty() ? nullptr : &p_.mixture.pairs;
   // Maxwellian mean relative speed at the current T: 4 sqrt(T / pi) (theory/enskog.hpp).
   cs.mean_speed = 4.0 * std::sqrt(std::max(0.0, 2.0 * ke_ / (3.0 * n_)) / std::numbers::pi);
   std::vector<CollisionCounts> out(groups_);
   for_groups([&](uint32_t b) {
-    const Group g{v_.data(), n_, group_begin(b), group_begin(b + 1) - group_begin(b)};
+    const Group g{v_.data(), n_, group_begin(b), group_begin(b + 1) - group_begin(b),
+                  sp_.empty() ? nullptr : sp_.data()};
     RandomStream rng(p_.seed, Stream::Dsmc, step, b);
     out[b] = collide_group(cs, g, rng);
   });
@@ -103,9 +126,12 @@ void Solver::collide() {
 void Solver::noise(double h) {
   if (!(p_.strength > 0)) return;
   const double sigma = std::sqrt(2.0 * p_.strength * h * n_ / (n_ - 1.0));
+  NoiseMasses mx;
+  if (!sp_.empty()) mx = {sp_.data(), p_.mixture.mass.data(), p_.mixture.inv_mass.data()};
   std::vector<NoiseSums> sums(groups_);
   for_groups([&](uint32_t b) {
-    sums[b] = add_increments(v_, group_begin(b), group_begin(b + 1), p_.seed, noise_step_, sigma);
+    sums[b] =
+        add_increments(v_, group_begin(b), group_begin(b + 1), p_.seed, noise_step_, sigma, mx);
   });
   Vec3 xi{0, 0, 0};
   double ke_before = 0;
@@ -116,7 +142,7 @@ void Solver::noise(double h) {
   const Vec3 mean = (1.0 / n_) * xi;
   std::vector<double> ke(groups_);
   for_groups(
-      [&](uint32_t b) { ke[b] = subtract_mean(v_, group_begin(b), group_begin(b + 1), mean); });
+      [&](uint32_t b) { ke[b] = subtract_mean(v_, group_begin(b), group_begin(b + 1), mean, mx); });
   double ke_after = 0;
   for (double k : ke) ke_after += k;
   stats_.injected_energy += ke_after - ke_before;
@@ -143,14 +169,18 @@ void Solver::advance(uint64_t steps) {
 
 Vec3 Solver::momentum() const {
   Vec3 m{0, 0, 0};
-  for (const Vec3& u : v_) m += u;
+  if (sp_.empty()) {
+    for (const Vec3& u : v_) m += u;
+  } else {
+    for (uint32_t i = 0; i < n_; ++i) m += mass_of(i) * v_[i];
+  }
   return m;
 }
 
 double Solver::temperature() const {
-  const Vec3 mean = (1.0 / n_) * momentum();
+  const Vec3 mean = (1.0 / total_mass_) * momentum();  // total_mass_ = N exactly for m = 1
   double s = 0;
-  for (const Vec3& u : v_) s += norm2(u - mean);
+  for (uint32_t i = 0; i < n_; ++i) s += mass_of(i) * norm2(v_[i] - mean);
   return s / (3.0 * n_);
 }
 
@@ -173,11 +203,11 @@ void Solver::rescale(double factor) {
   // total momentum by ~(1 + zeta dt / 2) every step grew it as exp(zeta t / 2) (to |P| = 21 at
   // N = 200,000 after 220 tau), and with it g_max = 2 max|v| and the candidate count — the
   // 420-tau DSMC of CoolingLong did not finish in 30 min.
-  const Vec3 mean = (1.0 / n_) * momentum();
+  const Vec3 mean = (1.0 / total_mass_) * momentum();
   double s = 0;
-  for (Vec3& v : v_) {
-    v = factor * (v - mean);
-    s += norm2(v);
+  for (uint32_t i = 0; i < n_; ++i) {
+    v_[i] = factor * (v_[i] - mean);
+    s += mass_of(i) * norm2(v_[i]);
   }
   ke_ = 0.5 * s;
 }

@@ -9,9 +9,15 @@
 //
 // Collisions: the particles are split into groups of about `group_size` (dsmc/collide.hpp);
 // pairs are drawn within a group. The groups are re-dealt every step by a random permutation of
-// the particles (serial Fisher-Yates), so any two particles are equally likely partners. Groups run in parallel on `threads` threads;
-// every random number is keyed by (seed, stream, step, group or particle), and sums are combined
-// in group order, so the result is bit for bit the same for any number of threads.
+// the particles (serial Fisher-Yates), so any two particles are equally likely partners. Groups run
+// in parallel on `threads` threads; every random number is keyed by (seed, stream, step, group or
+// particle), and sums are combined in group order, so the result is bit for bit the same for any
+// number of threads.
+//
+// Mixtures (SolverParams::mixture, built by dsmc/mixture.hpp): each particle carries a species
+// byte (shuffled with its velocity), collisions use the pair rule of collide.hpp and the noise
+// is a momentum increment (noise.hpp); kinetic energy, momentum and T weigh each velocity by
+// its mass. One unit species through this path is the one-species solver bit for bit.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -22,6 +28,13 @@
 
 namespace grangas::dsmc {
 
+// The species constants of a mixture; k = 0 (pairs.k) is the one-species gas, m = 1.
+struct SolverMixture {
+  PairRule pairs;
+  std::vector<double> mass, inv_mass;  // per species
+  bool empty() const { return pairs.k == 0; }
+};
+
 struct SolverParams {
   Kernel kernel = Kernel::HardSpheres;
   double restitution = 1;
@@ -31,6 +44,7 @@ struct SolverParams {
   uint32_t group_size = 65536;
   uint64_t seed = 1;
   int threads = 1;
+  SolverMixture mixture;  // empty: every particle sigma = m = 1
 };
 
 struct SolverStats {
@@ -41,24 +55,28 @@ struct SolverStats {
 
 class Solver {
  public:
-  // `velocities` should have zero total momentum (the solver keeps it).
-  Solver(const SolverParams& p, std::vector<Vec3> velocities);
+  // `velocities` should have zero total momentum sum m v (the solver keeps it); `species` gives
+  // each velocity's species (required with a mixture, empty otherwise).
+  Solver(const SolverParams& p, std::vector<Vec3> velocities, std::vector<uint8_t> species = {});
 
   void advance(uint64_t steps);
   double time() const { return time_; }
   uint32_t size() const { return n_; }
   const std::vector<Vec3>& velocities() const { return v_; }
+  // Species of velocities()[i] (empty without a mixture; permuted with the velocities).
+  const std::vector<uint8_t>& species() const { return sp_; }
   double kinetic_energy() const { return ke_; }
-  // Eq. 6 with the mean velocity removed.
+  // Eq. 6 with the centre-of-mass velocity removed: sum m |v - V|^2 / (3N).
   double temperature() const;
-  Vec3 momentum() const;
+  Vec3 momentum() const;  // sum m v
   const SolverStats& stats() const { return stats_; }
   const SolverParams& params() const { return p_; }
   uint32_t groups() const { return groups_; }
   void set_strength(double f) { p_.strength = f; }
-  // Multiplies every velocity relative to the centre of mass by `factor` (P set to 0) (the scaled variables of free cooling: the kinetic
-  // equation without noise is invariant under v -> a v, t -> t / a, so rescaling to a fixed T
-  // keeps f(c) exact while the time step stays a fixed fraction of the collision time).
+  // Multiplies every velocity relative to the centre of mass by `factor` (P set to 0) (the scaled
+  // variables of free cooling: the kinetic equation without noise is invariant under v -> a v, t ->
+  // t / a, so rescaling to a fixed T keeps f(c) exact while the time step stays a fixed fraction of
+  // the collision time).
   void rescale(double factor);
   // The velocities as a measurement snapshot (no positions; ids 0..N-1).
   Snapshot snapshot(double box_length) const;
@@ -66,6 +84,7 @@ class Solver {
  private:
   void collide();
   void noise(double h);
+  double mass_of(uint32_t i) const { return sp_.empty() ? 1.0 : p_.mixture.mass[sp_[i]]; }
   uint32_t group_begin(uint32_t b) const;
   template <class Fn>
   void for_groups(Fn&& fn) const;
@@ -73,6 +92,8 @@ class Solver {
   SolverParams p_;
   uint32_t n_ = 0, groups_ = 1;
   std::vector<Vec3> v_;
+  std::vector<uint8_t> sp_;
+  double total_mass_ = 0;
   double time_ = 0, ke_ = 0;
   uint64_t noise_step_ = 0;
   SolverStats stats_;

@@ -12,6 +12,7 @@
 #include "io/protocol.hpp"
 #include "measure/blocking.hpp"
 #include "theory/hcs.hpp"
+#include "theory/mixture_report.hpp"
 #include "theory/report.hpp"
 
 namespace grangas::dsmc {
@@ -28,6 +29,28 @@ measure::Blocking over_sets(const std::vector<SetRecord>& sets, F field) {
 template <class F>
 nlohmann::json blocked(const std::vector<SetRecord>& sets, F field) {
   return measure::blocking_json(over_sets(sets, field));
+}
+
+// The `species` block of a mixture: per species its parameters, T_s, T_s / T (T the mixture's
+// temperature at the same data set) and a2_s over the data sets (blocking standard errors),
+// beside the theory's ratio.
+nlohmann::json species_block(const DsmcPlan& p, const std::vector<SetRecord>& sets) {
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t s = 0; s < p.mixture.size(); ++s) {
+    const auto& sp = p.mixture.species[s];
+    nlohmann::json j;
+    j["name"] = s < p.mixture.names.size() ? p.mixture.names[s] : std::to_string(s);
+    j["diameter"] = sp.diameter;
+    j["mass"] = sp.mass;
+    j["count"] = p.mixture.counts[s];
+    j["temperature"] = blocked(sets, [&](const SetRecord& x) { return x.species_temperature[s]; });
+    j["temperature_ratio"] =
+        blocked(sets, [&](const SetRecord& x) { return x.species_temperature[s] / x.temperature; });
+    j["temperature_ratio"]["theory"] = p.ratio_theory[s];
+    j["a2"] = blocked(sets, [&](const SetRecord& x) { return x.species_a2[s]; });
+    out.push_back(j);
+  }
+  return out;
 }
 
 }  // namespace
@@ -72,7 +95,10 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   j["equilibration"] = {{"steps", p.equilibration_steps},
                         {"temperature", r.equilibrated_temperature},
                         {"wall_seconds", r.equilibration_seconds}};
-  j["theory"] = theory::theory_json(p.restitution, p.volume_fraction, t_ref, std::nullopt);
+  const bool mix = !p.mixture.empty();
+  j["theory"] = mix ? theory::mixture_json(p.mixture_state(), t_ref)
+                    : theory::theory_json(p.restitution, p.volume_fraction, t_ref, std::nullopt);
+  if (mix) j["species"] = species_block(p, s);
   const double accept =
       r.stats.candidates > 0 ? double(r.stats.collisions) / double(r.stats.candidates) : 0.0;
   j["dsmc"] = {
@@ -102,9 +128,19 @@ nlohmann::json dsmc_summary(const Config& config, const DsmcResult& r) {
   }
   j["dsmc"]["sonine_standard_error"] = se;
   const bool hs = p.kernel == Kernel::HardSpheres;
+  j["protocol"] = config.run.protocol;
+  if (mix) {  // the one-species theory and Sampler keys do not apply
+    j["dsmc"]["temperature_ratio_theory"] =
+        j["theory"][protocol_of(config) == Protocol::Cooling || !p.forced ? "cooling" : "heated"]
+         ["temperature_ratio"];
+    if (protocol_of(config) == Protocol::Cooling)
+      j["dsmc"]["scaled_cooling_rate"] =
+          j["energy_balance"]["dissipated_rate"].get<double>() / (1.5 * p.temperature);
+    j["warnings"] = measure::blocking_warnings(j);
+    return j;
+  }
   j["dsmc"]["a2_theory"] = hs ? j["theory"]["a2_two_term"] : j["theory"]["a2_mm_exact"];
   j["dsmc"]["a2_theory_name"] = hs ? "a2_two_term" : "a2_mm_exact";
-  j["protocol"] = config.run.protocol;
   if (protocol_of(config) == Protocol::Cooling) {
     // The scaling state of free cooling (theory/hcs.hpp); the driven-state keys above do not
     // apply to it. The cooling rate in the scaling state is the dissipation at T = target.
@@ -133,6 +169,14 @@ std::string dsmc_summary_text(const nlohmann::json& j) {
                   j["dsmc"]["kernel"].get<std::string>(), j["n_particles"].get<int64_t>(),
                   j["volume_fraction"].get<double>(), j["restitution"].get<double>(),
                   j["noise_strength"].get<double>(), j["samples"].get<int64_t>());
+  if (j.contains("species"))
+    for (const auto& sp : j["species"]) {
+      out += measure::blocking_line(
+          fmt::format("T_s/T {}", sp["name"].get<std::string>()), sp["temperature_ratio"],
+          fmt::format(" theory {:.5f}", sp["temperature_ratio"]["theory"].get<double>()));
+      out +=
+          measure::blocking_line(fmt::format("a2_s {}", sp["name"].get<std::string>()), sp["a2"]);
+    }
   out += measure::blocking_line("temperature", j["temperature"],
                                 fmt::format(" target {:.4g}", num("temperature", "target")));
   out +=
