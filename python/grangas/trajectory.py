@@ -26,6 +26,32 @@ def _frames(f, engine_order=False):
         yield int(steps[k]), Snapshot(pos[k][rows], vel[k][rows], ids[rows], float(times[k]), L)
 
 
+def species(path_or_file):
+    """(types, typeid, diameter, mass) of trajectory.h5's particles in id order: a mixture's
+    species names and per-particle species index, diameter and mass (its H5MD ``species``
+    enumeration, ``diameter`` and ``mass``), or one type "A" of diameter 1 and mass 1 for the
+    one-species gas, whose file has none of them."""
+    if not isinstance(path_or_file, h5py.File):
+        with h5py.File(path_or_file, "r") as f:
+            return species(f)
+    part = path_or_file["particles/all"]
+    n = int(part["position/value"].shape[1])
+    ids = part["id"][()] if "id" in part else np.arange(n)
+    order = np.argsort(ids, kind="stable")
+    if "species" not in part:
+        return ["A"], np.zeros(n, dtype=np.uint32), np.ones(n), np.ones(n)
+    sp = part["species"]
+    members = h5py.check_enum_dtype(sp.dtype) or {}
+    values = sorted(set(members.values()) | set(np.unique(sp[()]).tolist()))
+    by_value = {v: k for k, v in members.items()}
+    letters = [chr(ord("A") + k) if k < 26 else f"T{k}" for k in range(len(values))]
+    types = [by_value.get(v, letters[k]) for k, v in enumerate(values)]
+    typeid = np.searchsorted(values, sp[()][order]).astype(np.uint32)
+    diameter = part["diameter"][()][order] if "diameter" in part else np.ones(n)
+    mass = part["mass"][()][order] if "mass" in part else np.ones(n)
+    return types, typeid, diameter, mass
+
+
 def read_frames(path, engine_order=False):
     """[Snapshot] of every frame, in id order; with engine_order, in the order the run's
     samplers summed the particles (the same sums bit for bit)."""
@@ -34,26 +60,32 @@ def read_frames(path, engine_order=False):
 
 
 def universe(path, **kwargs):
-    """MDAnalysis.Universe of trajectory.h5 with unit masses and radius 1/2; keywords go to
-    Universe. (H5MD holds no topology: MDAnalysis needs MINIMAL and n_atoms for it.)"""
+    """MDAnalysis.Universe of trajectory.h5 with the particles' masses, radii (diameter / 2)
+    and species names as atom types (unit masses, radius 1/2 and type "A" without species);
+    keywords go to Universe. (H5MD holds no topology: MDAnalysis needs MINIMAL and n_atoms.)"""
     import MDAnalysis as mda
     with h5py.File(path, "r") as f:
         n = int(f["particles/all/position/value"].shape[1])
+        types, typeid, diameter, mass = species(f)
     args = dict(format="H5MD", topology_format="MINIMAL", n_atoms=n, convert_units=False)
     args.update(kwargs)
     u = mda.Universe(str(path), **args)
-    u.add_TopologyAttr("masses", np.ones(n))
-    u.add_TopologyAttr("radii", np.full(n, 0.5))
+    u.add_TopologyAttr("masses", np.asarray(mass, dtype=float))
+    u.add_TopologyAttr("radii", 0.5 * np.asarray(diameter, dtype=float))
+    if types != ["A"]:
+        u.add_TopologyAttr("types", np.array(types, dtype=object)[typeid])
     return u
 
 
 def write_gsd(h5_path, gsd_path):
-    """Every frame of trajectory.h5 into a GSD file (one particle type "A", diameter 1,
-    mass 1); the simulation time of a frame is its log entry "grangas/time"."""
+    """Every frame of trajectory.h5 into a GSD file in HOOMD's schema: particles/types (the
+    species names; "A" for the one-species gas), typeid, diameter and mass (1 and 1 without
+    species); the simulation time of a frame is its log entry "grangas/time"."""
     import gsd.hoomd
     frame_type = getattr(gsd.hoomd, "Frame", None) or gsd.hoomd.Snapshot
     with h5py.File(h5_path, "r") as f:
         frames = list(_frames(f))
+        types, typeid, diameter, mass = species(f)
     mode = "w" if hasattr(gsd.hoomd, "Frame") else "wb"
     with gsd.hoomd.open(str(gsd_path), mode) as out:
         for step, s in frames:
@@ -62,12 +94,12 @@ def write_gsd(h5_path, gsd_path):
             fr.configuration.box = [s.box_length] * 3 + [0, 0, 0]
             n = len(s.positions)
             fr.particles.N = n
-            fr.particles.types = ["A"]
-            fr.particles.typeid = np.zeros(n, dtype=np.uint32)
+            fr.particles.types = list(types)
+            fr.particles.typeid = typeid
             fr.particles.position = (s.positions - 0.5 * s.box_length).astype(np.float32)
             fr.particles.velocity = s.velocities.astype(np.float32)
-            fr.particles.diameter = np.ones(n, dtype=np.float32)
-            fr.particles.mass = np.ones(n, dtype=np.float32)
+            fr.particles.diameter = np.asarray(diameter, dtype=np.float32)
+            fr.particles.mass = np.asarray(mass, dtype=np.float32)
             fr.log["grangas/time"] = np.array([s.time])
             out.append(fr)
     return gsd_path

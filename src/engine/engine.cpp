@@ -396,6 +396,14 @@ Snapshot Engine::snapshot() const {
     s.pos[k] = position_now(part_[k]);
     s.vel[k] = part_[k].v;
   }
+  if (mix_) {  // the species travel with the particles to the samplers and the files
+    s.species.assign(species_.begin(), species_.begin() + n_);
+    for (const SpeciesParams& sp : p_.mixture.species) {
+      s.species_name.push_back(sp.name);
+      s.species_diameter.push_back(sp.diameter);
+      s.species_mass.push_back(sp.mass);
+    }
+  }
   return s;
 }
 

@@ -21,6 +21,7 @@ inline constexpr uint32_t kMaxSpecies = 64;
 struct SpeciesParams {
   double diameter = 1;  // sigma_s
   double mass = 1;      // m_s
+  std::string name;     // the label the output files carry ("" = A, B, ...: core/snapshot.hpp)
 };
 
 struct Mixture {

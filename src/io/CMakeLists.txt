@@ -29,7 +29,7 @@ target_include_directories(grangas_io PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCL
 target_link_libraries(grangas_io PRIVATE hdf5::hdf5_hl hdf5::hdf5)
 # --- trajectories (owner: h5md): H5MD writer/reader, extended XYZ / LAMMPS dumps, the run's output ---
 target_sources(grangas_io PRIVATE h5md.cpp h5md_reader.cpp h5_ids.cpp xyz_dump.cpp
-                                  initial_state_file.cpp final_state.cpp
+                                  initial_state_file.cpp initial_species.cpp final_state.cpp
                                   trajectory_output.cpp)
 # Provenance (io/build_info.hpp): regenerated on every build, rewritten only when it changes.
 set(GRANGAS_BUILD_INFO_CPP ${CMAKE_CURRENT_BINARY_DIR}/build_info.cpp)

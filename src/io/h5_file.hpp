@@ -14,6 +14,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace grangas::h5 {
@@ -118,8 +119,13 @@ struct PropList {
 void attr_ints(int64_t obj, const std::string& name, const std::vector<int32_t>& values);
 void attr_strings(int64_t obj, const std::string& name, const std::vector<std::string>& values);
 
-// A fixed 1D int64 dataset `name` in group `loc`.
+// A fixed 1D int64 / float64 dataset `name` in group `loc`.
 void write_fixed_i64(int64_t loc, const std::string& name, const std::vector<int64_t>& v);
+void write_fixed_f64(int64_t loc, const std::string& name, const std::vector<double>& v);
+// A fixed 1D HDF5 enumeration dataset (H5MD's `Enumeration`): members names[k] = k over int32,
+// values v (each < names.size()). h5py reads it as integers with the names in the dtype.
+void write_fixed_enum(int64_t loc, const std::string& name, const std::vector<std::string>& names,
+                      const std::vector<int32_t>& v);
 
 // An extendable dataset `name` in `loc` of shape [0 x tail...], chunks [chunk0 x chunk...].
 void create_extendable(int64_t loc, const std::string& name, int64_t type,
@@ -153,6 +159,10 @@ bool exists(int64_t loc, const std::string& path);  // every component of `path`
 std::vector<uint64_t> dims(int64_t loc, const std::string& dataset);
 std::vector<double> read_f64(int64_t loc, const std::string& dataset);  // whole dataset
 std::vector<int64_t> read_i64(int64_t loc, const std::string& dataset);
+// An integer or enumeration dataset as integers; `names` gets an enumeration's (value, name)
+// members (empty for a plain integer dataset).
+std::vector<int64_t> read_labels(int64_t loc, const std::string& dataset,
+                                 std::vector<std::pair<int64_t, std::string>>& names);
 // Row `row` (index along dimension 0) of a dataset of rank >= 1, as doubles.
 std::vector<double> read_row_f64(int64_t loc, const std::string& dataset, uint64_t row);
 

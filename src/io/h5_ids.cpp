@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <system_error>
 
@@ -60,6 +61,35 @@ void write_fixed_i64(int64_t loc, const std::string& name, const std::vector<int
   ensure(ds.get(), "create dataset " + name);
   ensure(H5Dwrite(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
          "write " + name);
+}
+
+void write_fixed_f64(int64_t loc, const std::string& name, const std::vector<double>& v) {
+  const hsize_t n = v.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), Handle::Kind::Dataspace);
+  Handle ds(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                       H5P_DEFAULT),
+            Handle::Kind::Dataset);
+  ensure(ds.get(), "create dataset " + name);
+  ensure(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
+         "write " + name);
+}
+
+void write_fixed_enum(int64_t loc, const std::string& name, const std::vector<std::string>& names,
+                      const std::vector<int32_t>& v) {
+  Handle type(H5Tenum_create(H5T_STD_I32LE), Handle::Kind::Datatype);
+  ensure(type.get(), "create the enumeration of " + name);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const int32_t value = int32_t(k);
+    ensure(H5Tenum_insert(type.get(), names[k].c_str(), &value), "name member " + names[k]);
+  }
+  const hsize_t n = v.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), Handle::Kind::Dataspace);
+  Handle ds(
+      H5Dcreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      Handle::Kind::Dataset);
+  ensure(ds.get(), "create dataset " + name);
+  // The memory type is the file's (int32 little-endian members): no conversion.
+  ensure(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "write " + name);
 }
 
 // An extendable dataset of shape [0 x tail...] with chunks [chunk0 x chunk...].
@@ -191,6 +221,53 @@ std::vector<double> read_f64(int64_t loc, const std::string& dataset) {
 
 std::vector<int64_t> read_i64(int64_t loc, const std::string& dataset) {
   return read_all<int64_t>(loc, dataset, H5T_NATIVE_INT64);
+}
+
+std::vector<int64_t> read_labels(int64_t loc, const std::string& dataset,
+                                 std::vector<std::pair<int64_t, std::string>>& names) {
+  names.clear();
+  Handle ds = open_dataset(loc, dataset);
+  Handle type(H5Dget_type(ds.get()), Handle::Kind::Datatype);
+  ensure(type.get(), "query the type of " + dataset);
+  if (H5Tget_class(type.get()) != H5T_ENUM) return read_i64(loc, dataset);
+  // HDF5 converts an enumeration only to another enumeration: read the members' values as
+  // the native form of the base integer type, then map them through the member list.
+  Handle base(H5Tget_super(type.get()), Handle::Kind::Datatype);
+  ensure(base.get(), "query the base type of " + dataset);
+  if (H5Tget_class(base.get()) != H5T_INTEGER || H5Tget_size(base.get()) > 8)
+    throw std::runtime_error("HDF5: the enumeration " + dataset + " is not over an integer type");
+  Handle native(H5Tget_native_type(type.get(), H5T_DIR_ASCEND), Handle::Kind::Datatype);
+  ensure(native.get(), "make the native type of " + dataset);
+  const std::size_t width = H5Tget_size(native.get());
+  const bool is_signed = H5Tget_sign(base.get()) == H5T_SGN_2;
+  // An integer of `width` bytes in the host's (little-endian: x86-64, arm64) order, widened.
+  auto widen = [&](const unsigned char* p) {
+    uint64_t u = 0;
+    std::memcpy(&u, p, width);
+    if (is_signed && width < 8 && ((u >> (8 * width - 1)) & 1)) u |= ~uint64_t(0) << (8 * width);
+    return int64_t(u);
+  };
+  const int members = H5Tget_nmembers(type.get());
+  ensure(members, "count the members of " + dataset);
+  unsigned char value[8] = {};
+  for (int k = 0; k < members; ++k) {
+    char* name = H5Tget_member_name(native.get(), unsigned(k));
+    ensure(name ? 0 : -1, "read a member name of " + dataset);
+    const std::string label(name);
+    H5free_memory(name);
+    ensure(H5Tget_member_value(native.get(), unsigned(k), value), "value of " + label);
+    names.emplace_back(widen(value), label);
+  }
+  Handle space(H5Dget_space(ds.get()), Handle::Kind::Dataspace);
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  ensure(n, "query size of " + dataset);
+  std::vector<unsigned char> raw(static_cast<std::size_t>(n) * width);
+  if (n > 0)
+    ensure(H5Dread(ds.get(), native.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, raw.data()),
+           "read " + dataset);
+  std::vector<int64_t> out(static_cast<std::size_t>(n));
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = widen(raw.data() + i * width);
+  return out;
 }
 
 std::vector<double> read_row_f64(int64_t loc, const std::string& dataset, uint64_t row) {

@@ -20,6 +20,7 @@
 #include "io/atomic_file.hpp"
 #include "io/h5_file.hpp"
 #include "io/snapshot_order.hpp"
+#include "io/snapshot_species.hpp"
 
 namespace grangas {
 
@@ -113,6 +114,30 @@ std::string create_skeleton(const std::filesystem::path& part, std::size_t n,
   return f.close_to_bytes();
 }
 
+// A mixture's species as H5MD 1.1 elements (time-independent, rows in id order `order`):
+// `species` an Enumeration whose member names are the species' names, `mass` (H5MD's own),
+// and `diameter` (a grangas extension under HOOMD's name; H5MD 1.1 has none). A gas without
+// species writes none of them, so its files are those of the one-species code.
+void write_species(int64_t file, const Snapshot& snap, const std::vector<std::size_t>& order) {
+  const std::size_t k = snap.species_diameter.size();
+  std::vector<std::string> names;
+  for (std::size_t s = 0; s < k; ++s) names.push_back(species_label(snap, s));
+  std::vector<int32_t> species(order.size());
+  std::vector<double> mass(order.size()), diameter(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const uint8_t s = snap.species[order[i]];
+    species[i] = s;
+    mass[i] = snap.species_mass[s];
+    diameter[i] = snap.species_diameter[s];
+  }
+  write_fixed_enum(file, all("species"), names, species);
+  write_fixed_f64(file, all("mass"), mass);
+  write_fixed_f64(file, all("diameter"), diameter);
+  Handle d(H5Dopen2(file, all("diameter").c_str(), H5P_DEFAULT), Handle::Kind::Dataset);
+  ensure(d.get(), "open " + all("diameter"));
+  attr_strings(d.get(), "quantity", {"sphere diameter sigma (grangas extension; GSD's name)"});
+}
+
 }  // namespace
 
 struct H5mdWriter::Impl {
@@ -163,6 +188,10 @@ struct H5mdWriter::Impl {
       ensure(H5Dset_extent(ds[k].get(), hd.data()), "shrink " + name);
     }
     const std::string id = all("id");
+    if (keep == 0)  // the time-independent elements come with the first frame
+      for (const char* leaf : {"species", "mass", "diameter"})
+        if (exists(file.get(), all(leaf)))
+          ensure(H5Ldelete(file.get(), all(leaf).c_str(), H5P_DEFAULT), "remove " + all(leaf));
     if (exists(file.get(), id)) {
       if (keep == 0) {
         ensure(H5Ldelete(file.get(), id.c_str(), H5P_DEFAULT), "remove " + id);
@@ -257,6 +286,7 @@ void H5mdWriter::append(const Snapshot& snap, int64_t step) {
                                 " particles with positions and velocities");
   if (snap.box_length > 0 && std::abs(snap.box_length - m.box_length) > 1e-12 * m.box_length)
     throw std::invalid_argument("H5mdWriter: snapshot box_length differs from the file's");
+  check_snapshot_species(snap);
   const std::vector<std::size_t> order = id_order(snap.id, m.n);
   std::vector<uint32_t> sorted(m.n);
   for (std::size_t i = 0; i < m.n; ++i)
@@ -291,13 +321,15 @@ void H5mdWriter::append(const Snapshot& snap, int64_t step) {
     };
     const std::size_t frame = 2 * chunked(kChunkParticles, 3 * sizeof(double)) +
                               chunked(4 * kChunkParticles, sizeof(uint32_t)) +
-                              (m.frames == 0 ? m.n * sizeof(int64_t) : 0);
+                              (m.frames == 0 ? m.n * sizeof(int64_t) : 0) +
+                              (m.frames == 0 && snap.has_species() ? m.n * 20 : 0);
     reserve_space(m.file.get(), kMetadataReserve + frame, m.part.string());
   }
   m.broken = true;
   if (m.frames == 0) {
     write_fixed_i64(m.file.get(), all("id"), std::vector<int64_t>(sorted.begin(), sorted.end()));
     m.ids = std::move(sorted);
+    if (snap.has_species()) write_species(m.file.get(), snap, order);
   }
   for (int k = 0; k < kNGrowing; ++k)
     append_row(m.ds[k].get(), m.frames, types[k], rows[k], kGrowing[k]);

@@ -10,6 +10,9 @@
 //   /particles/all/id          int64 [N], the particle ids; rows of value are in this (id) order
 //   /particles/all/engine_order/{step, time, value [frames x N]}    uint32: the ids in the
 //                              engine's array order (grangas extension, see read_engine_order)
+//   /particles/all/{species, mass, diameter}   [N] in id order, a mixture only (Snapshot::species):
+//                              H5MD 1.1's Enumeration species (member names = species names)
+//                              and Float mass; diameter is a grangas extension (GSD's name)
 //   /parameters/config_toml    the run's resolved configuration (when given)
 // box/edges is time-dependent although the box is fixed: MDAnalysis 2.x reads only that form.
 // One `step` and one `time` dataset are shared by hard links between the three elements.
@@ -93,7 +96,9 @@ class H5mdReader {
   double box_length() const;  // edges[0][0] of frame 0 (the box is a fixed cube)
   const std::vector<uint32_t>& ids() const;
   int64_t step(std::size_t frame) const;
-  // Frame `frame` as a Snapshot (time, box_length, id, pos, vel; particles in id order).
+  // Frame `frame` as a Snapshot (time, box_length, id, pos, vel and the species if the file
+  // has them; particles in id order). Throws std::runtime_error if particles of one species
+  // differ in diameter or mass, or the species elements are time-dependent.
   Snapshot read(std::size_t frame) const;
   // The same frame with its particles in the engine's array order of that data set, as the
   // run's samplers saw it (engine_order); feeding these to a Sampler repeats the run's sums in

@@ -1,6 +1,7 @@
 // io/h5md_reader.cpp — H5mdReader: frames of an H5MD trajectory back as Snapshots (for
 // `grangas analyze`). Reads grangas's own layout (io/h5md.hpp) and, more loosely, any H5MD 1.x
 // file whose first particles group has position and velocity elements in a cubic box.
+#include <fmt/format.h>
 #include <hdf5.h>
 
 #include <algorithm>
@@ -25,6 +26,18 @@ struct H5mdReader::Impl {
   std::vector<uint32_t> ids;
   std::vector<double> time;
   std::vector<int64_t> step;
+  // A mixture's species (empty: none in the file): per row (id order), and per species.
+  std::vector<uint8_t> species;
+  std::vector<std::string> species_name;
+  std::vector<double> species_diameter, species_mass;
+
+  void read_species();
+  void put_species(Snapshot& snap) const {
+    snap.species = species;
+    snap.species_name = species_name;
+    snap.species_diameter = species_diameter;
+    snap.species_mass = species_mass;
+  }
 
   [[noreturn]] void fail(const std::string& why) const {
     throw std::runtime_error("'" + path + "' is not a readable H5MD trajectory: " + why);
@@ -51,6 +64,61 @@ std::string first_particles_group(int64_t file) {
 }
 
 }  // namespace
+
+// The time-independent species, mass and diameter elements (grangas writes them for a mixture,
+// io/h5md.cpp). Species are numbered by their values in increasing order; an Enumeration's
+// member names name them (every member counts, even one no particle has), a plain Integer
+// element's are A, B, ... Particles of one species must share one diameter and one mass
+// (grangas's species are identical spheres); a missing mass or diameter is 1.
+void H5mdReader::Impl::read_species() {
+  const std::string sp = group + "/species";
+  if (!exists(loc(), sp)) return;
+  if (H5Oexists_by_name(loc(), (sp + "/value").c_str(), H5P_DEFAULT) > 0)
+    fail("its species element is time-dependent (grangas reads a fixed species per particle)");
+  std::vector<std::pair<int64_t, std::string>> members;
+  const std::vector<int64_t> label = read_labels(loc(), sp, members);
+  if (label.size() != n) fail("species has " + std::to_string(label.size()) + " entries, not N");
+  std::vector<int64_t> values;
+  for (const auto& [v, name] : members) values.push_back(v);
+  values.insert(values.end(), label.begin(), label.end());
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  if (values.size() > 64)
+    fail("it holds " + std::to_string(values.size()) + " species (at most 64)");
+  auto index = [&](int64_t v) {
+    return std::size_t(std::lower_bound(values.begin(), values.end(), v) - values.begin());
+  };
+  const std::size_t k = values.size();
+  species_name.assign(k, "");
+  for (const auto& [v, name] : members) species_name[index(v)] = name;
+  if (members.empty()) species_name.clear();  // A, B, ... (core/snapshot.hpp)
+  species.resize(n);
+  for (std::size_t i = 0; i < n; ++i) species[i] = uint8_t(index(label[i]));
+  auto per_species = [&](const char* leaf, std::vector<double>& out) {
+    out.assign(k, 1.0);
+    const std::string path = group + "/" + leaf;
+    if (!exists(loc(), path)) return;
+    if (H5Oexists_by_name(loc(), (path + "/value").c_str(), H5P_DEFAULT) > 0)
+      fail(std::string("its ") + leaf + " element is time-dependent");
+    const std::vector<double> x = read_f64(loc(), path);
+    if (x.size() != n)
+      fail(std::string(leaf) + " has " + std::to_string(x.size()) + " entries, not N");
+    std::vector<char> seen(k, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      const uint8_t s = species[i];
+      if (!seen[s]) {
+        out[s] = x[i], seen[s] = 1;
+      } else if (!(x[i] == out[s])) {
+        fail(
+            fmt::format("particles of one species have {}s {} and {} (grangas's species are "
+                        "identical spheres)",
+                        leaf, out[s], x[i]));
+      }
+    }
+  };
+  per_species("diameter", species_diameter);
+  per_species("mass", species_mass);
+}
 
 H5mdReader::H5mdReader(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
@@ -112,6 +180,7 @@ H5mdReader::H5mdReader(const std::filesystem::path& path) : impl_(std::make_uniq
   };
   axis("time", m.time, read_f64);
   axis("step", m.step, read_i64);
+  m.read_species();
 }
 
 H5mdReader::~H5mdReader() = default;
@@ -157,6 +226,7 @@ Snapshot H5mdReader::read(std::size_t frame) const {
   if (!std::isfinite(snap.time))
     m.fail("frame " + std::to_string(frame) + " has a time that is not finite");
   snap.id = m.ids;
+  m.put_species(snap);
   for (auto [name, out] :
        {std::pair{"/position/value", &snap.pos}, {"/velocity/value", &snap.vel}}) {
     const std::vector<double> row = read_row_f64(m.loc(), m.group + name, frame);
@@ -179,6 +249,7 @@ Snapshot H5mdReader::read_engine_order(std::size_t frame) const {
   snap.id.resize(m.n);
   snap.pos.resize(m.n);
   snap.vel.resize(m.n);
+  m.put_species(snap);
   std::vector<char> seen(m.n, 0);  // each row once: a repeated id would measure a particle twice
   for (std::size_t j = 0; j < m.n; ++j) {
     if (!(order[j] >= 0 && order[j] <= double(UINT32_MAX) && order[j] == std::floor(order[j])))
@@ -198,6 +269,7 @@ Snapshot H5mdReader::read_engine_order(std::size_t frame) const {
     snap.id[j] = id;
     snap.pos[j] = sorted.pos[row];
     snap.vel[j] = sorted.vel[row];
+    if (!m.species.empty()) snap.species[j] = m.species[row];
   }
   return snap;
 }

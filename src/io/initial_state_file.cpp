@@ -15,6 +15,7 @@
 #include "core/errors.hpp"
 #include "io/error_text.hpp"
 #include "io/h5md.hpp"
+#include "io/initial_species.hpp"
 #include "io/particle_check.hpp"
 
 namespace grangas {
@@ -48,7 +49,7 @@ class QuietHdf5 {
   void* data_ = nullptr;
 };
 
-InitialState read_h5md(const std::string& path, long long frame) {
+InitialState read_h5md(const std::string& path, long long frame, FileSpecies& fs) {
   InitialState s;
   s.path = path;
   const QuietHdf5 quiet;
@@ -62,12 +63,21 @@ InitialState read_h5md(const std::string& path, long long frame) {
     s.pos.assign(n, Vec3{});
     s.vel.assign(n, Vec3{});
     std::vector<char> seen(n, 0);
+    fs.given = snap.has_species();
+    if (fs.given) {
+      fs.of.assign(n, 0);
+      for (std::size_t k = 0; k < snap.species_diameter.size(); ++k)
+        fs.name.push_back(species_label(snap, k));
+      fs.diameter = snap.species_diameter;
+      fs.mass = snap.species_mass;
+    }
     for (std::size_t k = 0; k < n; ++k) {
       const uint32_t id = snap.id[k];
       if (id >= n || seen[id]) fail(path, "its particle ids are not 0..N-1, each once");
       seen[id] = 1;
       s.pos[id] = snap.pos[k];
       s.vel[id] = snap.vel[k];
+      if (fs.given) fs.of[id] = snap.species[k];
     }
   } catch (const InputError&) {
     throw;
@@ -94,18 +104,21 @@ std::optional<std::string> xyz_field(const std::string& line, const std::string&
   return std::nullopt;
 }
 
-// Columns of pos and of velo (or of ASE's momenta, with masses if present: what grangas writes)
-// in the Properties field (name:type:count triples).
+// Columns of pos and of velo (or of ASE's momenta, with masses if present: what grangas writes),
+// of the species (species:S:1) and of the radius in the Properties field (name:type:count
+// triples).
 void xyz_columns(const std::string& path, const std::string& props, int& pos, int& vel, int& mom,
-                 int& mass) {
+                 int& mass, int& species, int& radius) {
   std::vector<std::string> parts;
   std::stringstream ss(props);
   for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
   if (parts.size() % 3 != 0) fail(path, "its Properties field is not name:type:count triples");
-  pos = vel = mom = mass = -1;
+  pos = vel = mom = mass = species = radius = -1;
   int col = 0;
   for (std::size_t k = 0; k < parts.size(); k += 3) {
     const int count = std::atoi(parts[k + 2].c_str());
+    if (parts[k] == "species" && parts[k + 1] == "S" && count == 1) species = col;
+    if (parts[k] == "radius" && count == 1) radius = col;
     if (parts[k] == "pos" && count == 3) pos = col;
     if ((parts[k] == "velo" || parts[k] == "vel" || parts[k] == "velocities") && count == 3)
       vel = col;
@@ -134,7 +147,7 @@ double xyz_box(const std::string& path, const std::string& comment) {
   return m[0];
 }
 
-InitialState read_xyz(const std::string& path, long long frame) {
+InitialState read_xyz(const std::string& path, long long frame, FileSpecies& fs) {
   std::ifstream in(path);
   if (!in) fail(path, "cannot be opened");
   // Frame offsets first (the default is the last frame).
@@ -165,9 +178,28 @@ InitialState read_xyz(const std::string& path, long long frame) {
   std::string comment;
   std::getline(in, comment);
   s.box_length = xyz_box(path, comment);
-  int pc = -1, vc = -1, mc = -1, mass_c = -1;
+  int pc = -1, vc = -1, mc = -1, mass_c = -1, sc = -1, rc = -1;
   xyz_columns(path, xyz_field(comment, "Properties").value_or("species:S:1:pos:R:3"), pc, vc, mc,
-              mass_c);
+              mass_c, sc, rc);
+  // Species by first appearance; a species' mass and radius are those of its first particle,
+  // and every other particle of it must agree (grangas's species are identical spheres).
+  fs.given = sc >= 0;
+  if (fs.given) fs.of.resize(n);
+  auto species_of = [&](const std::string& name, double mass, double diameter, std::size_t row) {
+    std::size_t k = 0;
+    while (k < fs.name.size() && fs.name[k] != name) ++k;
+    if (k == fs.name.size()) {
+      if (k == 64) fail(path, "holds more than 64 species");
+      fs.name.push_back(name), fs.mass.push_back(mass), fs.diameter.push_back(diameter);
+    } else if (!(mass == fs.mass[k] || (std::isnan(mass) && std::isnan(fs.mass[k]))) ||
+               !(diameter == fs.diameter[k] ||
+                 (std::isnan(diameter) && std::isnan(fs.diameter[k])))) {
+      fail(path, fmt::format("row {} of frame {} gives species '{}' another mass or radius than "
+                             "its first particle (grangas's species are identical spheres)",
+                             row, s.frame, quote_value(name)));
+    }
+    fs.of[row] = uint8_t(k);
+  };
   if (const auto t = xyz_field(comment, "Time")) s.time = std::strtod(t->c_str(), nullptr);
   s.pos.resize(n);
   s.vel.resize(n);
@@ -176,10 +208,14 @@ InitialState read_xyz(const std::string& path, long long frame) {
     std::stringstream row(line);
     std::vector<std::string> cols;
     for (std::string w; row >> w;) cols.push_back(w);
-    if (int(cols.size()) < std::max({pc + 3, vc + 3, mass_c + 1}))
+    if (int(cols.size()) < std::max({pc + 3, vc + 3, mass_c + 1, sc + 1, rc + 1}))
       fail(path, fmt::format("row {} of frame {} has {} columns", i, s.frame, cols.size()));
-    // momenta / mass (m = 1 in grangas's files, so the velocities come back bit for bit)
+    // momenta / mass (m = 1 in grangas's one-species files, so the velocities come back bit
+    // for bit; a mixture's m v / m is v to within a rounding, exactly for m a power of 2)
     const double m = (mc >= 0 && mass_c >= 0) ? std::strtod(cols[mass_c].c_str(), nullptr) : 1.0;
+    if (fs.given)
+      species_of(cols[sc], mass_c >= 0 ? std::strtod(cols[mass_c].c_str(), nullptr) : NAN,
+                 rc >= 0 ? 2 * std::strtod(cols[rc].c_str(), nullptr) : NAN, i);
     for (int k = 0; k < 3; ++k) {
       s.pos[i][k] = std::strtod(cols[pc + k].c_str(), nullptr);
       s.vel[i][k] = std::strtod(cols[vc + k].c_str(), nullptr) / m;
@@ -188,9 +224,11 @@ InitialState read_xyz(const std::string& path, long long frame) {
   return s;
 }
 
-void check_state(InitialState& s) {
+void check_state(InitialState& s, const FileSpecies& fs, const RunSpecies& run) {
+  const std::vector<double> radius = resolve_initial_species(s, fs, run);
   // The one check of handed-in particles (io/particle_check.hpp); this file's are wrapped.
-  if (const auto problem = particle_problem(s.pos, s.vel, s.box_length, {.wrap = true}))
+  if (const auto problem = particle_problem(
+          s.pos, s.vel, s.box_length, {.wrap = true, .radius = radius.empty() ? nullptr : &radius}))
     fail(s.path, fmt::format("{} (frame {})", *problem, s.frame));
 }
 
@@ -219,7 +257,7 @@ InitialSpec parse_initial_spec(const std::string& spec) {
   return out;
 }
 
-InitialState read_initial_state(const std::string& spec) {
+InitialState read_initial_state(const std::string& spec, const RunSpecies& run) {
   const InitialSpec sp = parse_initial_spec(spec);
   std::error_code ec;
   if (std::filesystem::is_directory(sp.path, ec)) fail(sp.path, "is a directory, not a file");
@@ -232,8 +270,9 @@ InitialState read_initial_state(const std::string& spec) {
   const std::string ext = std::filesystem::path(sp.path).extension().string();
   if (!hdf5 && (ext == ".h5" || ext == ".hdf5" || ext == ".h5md"))
     fail(sp.path, "is not an HDF5 file (truncated or damaged?)");
-  InitialState s = hdf5 ? read_h5md(sp.path, sp.frame) : read_xyz(sp.path, sp.frame);
-  check_state(s);
+  FileSpecies fs;
+  InitialState s = hdf5 ? read_h5md(sp.path, sp.frame, fs) : read_xyz(sp.path, sp.frame, fs);
+  check_state(s, fs, run);
   return s;
 }
 

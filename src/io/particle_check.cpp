@@ -50,23 +50,42 @@ std::optional<std::string> particle_problem(std::vector<Vec3>& pos, const std::v
     const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
     if (dup != sorted.end()) return fmt::format("id {} appears more than once", *dup);
   }
-  const double nu = double(n) * M_PI / (6.0 * l * l * l);
+  if (how.radius && how.radius->size() != n)
+    return fmt::format("{} radii for {} particles", how.radius->size(), n);
+  double volume = double(n) * M_PI / 6.0;  // sigma = 1
+  if (how.radius) {
+    volume = 0;
+    for (double r : *how.radius) volume += 4.0 / 3.0 * M_PI * r * r * r;
+  }
+  const double nu = volume / (l * l * l);
   if (!(nu <= 0.74048048969306104))  // no packing of spheres is denser (Kepler, Hales)
     return fmt::format("{} spheres do not fit a box of side {} (volume fraction {:.4g})", n, l, nu);
-  if (const auto o = find_overlap(pos, l, how.min_distance))
-    return fmt::format("particles {} and {} overlap: distance {:.12g} < sigma = 1", name(o->a),
-                       name(o->b), o->distance);
+  if (const auto o = find_overlap(pos, l, how.min_distance, how.radius)) {
+    if (!how.radius)
+      return fmt::format("particles {} and {} overlap: distance {:.12g} < sigma = 1", name(o->a),
+                         name(o->b), o->distance);
+    return fmt::format("particles {} and {} overlap: distance {:.12g} < sigma_ij = {:.12g}",
+                       name(o->a), name(o->b), o->distance,
+                       (*how.radius)[o->a] + (*how.radius)[o->b]);
+  }
   return std::nullopt;
 }
 
 std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box_length,
-                                        double min_distance) {
+                                        double min_distance, const std::vector<double>* radius) {
   const double l = box_length;
-  // Cells at least min_distance wide; in a dilute box no finer than ~8 per particle (a box of
+  // The widest reach of a pair: min_distance, or sigma_max times it for a mixture.
+  double reach = min_distance;
+  if (radius) {
+    double r_max = 0;
+    for (double r : *radius) r_max = std::max(r_max, r);
+    reach = 2 * r_max * min_distance;
+  }
+  // Cells at least `reach` wide; in a dilute box no finer than ~8 per particle (a box of
   // side 10^4 would otherwise ask for 10^12 cells).
   const double cap = 2.0 * std::cbrt(double(pos.size())) + 3.0;
-  const int m = int(std::clamp(std::floor(l / std::max(1.0, min_distance)), 3.0,
-                               std::max(3.0, std::min(cap, 1023.0))));
+  const int m = int(
+      std::clamp(std::floor(l / std::max(1.0, reach)), 3.0, std::max(3.0, std::min(cap, 1023.0))));
   const double w = l / m;
   auto cell_of = [&](double x) { return std::min(m - 1, std::max(0, int(x / w))); };
   // Counting sort of the particles by cell.
@@ -80,7 +99,8 @@ std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box
   std::vector<uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t i = 0; i < pos.size(); ++i) order[fill[cell[i]]++] = uint32_t(i);
   std::optional<OverlapPair> best;
-  double best2 = min_distance * min_distance;
+  double best2 = min_distance * min_distance;  // of distance / sigma_ij with radii
+
   for (std::size_t i = 0; i < pos.size(); ++i) {
     const int cx = int(cell[i]) / (m * m), cy = (int(cell[i]) / m) % m, cz = int(cell[i]) % m;
     for (int dx = -1; dx <= 1; ++dx)
@@ -93,8 +113,9 @@ std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box
             Vec3 d = pos[j] - pos[i];
             for (int k = 0; k < 3; ++k) d[k] -= l * std::round(d[k] / l);
             const double r2 = norm2(d);
-            if (r2 < best2) {
-              best2 = r2;
+            const double s = radius ? (*radius)[i] + (*radius)[j] : 1.0;
+            if (r2 < best2 * s * s) {
+              best2 = r2 / (s * s);
               best = OverlapPair{i, j, std::sqrt(r2)};
             }
           }

@@ -21,6 +21,10 @@ struct ParticleCheck {
   bool wrap = false;
   // Closest allowed centre distance: sigma less the engine's contact round-off.
   double min_distance = 1.0 - 1e-9;
+  // A mixture: each particle's radius sigma_s / 2 (one per row). Then the closest allowed
+  // distance of a pair is sigma_ij = r_i + r_j times min_distance, and the packing counts the
+  // spheres' own volumes. Null: every sphere has sigma = 1.
+  const std::vector<double>* radius = nullptr;
 };
 
 // The first problem of (pos, vel) in a cube of side box_length, or nullopt; with `wrap`, pos
@@ -32,12 +36,14 @@ std::optional<std::string> particle_problem(std::vector<Vec3>& pos, const std::v
 
 // The closest pair closer than `min_distance` under the minimum image (O(N), cells of side >=
 // min_distance, at most ~8 per particle; needs box_length >= 3), or nullopt. `a < b` are
-// indices into pos.
+// indices into pos. With `radius` (one per row) a pair is closer when its distance is below
+// (r_a + r_b) min_distance, and the closest is the one of least distance / (r_a + r_b).
 struct OverlapPair {
   std::size_t a = 0, b = 0;
   double distance = 0;
 };
 std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& pos, double box_length,
-                                        double min_distance);
+                                        double min_distance,
+                                        const std::vector<double>* radius = nullptr);
 
 }  // namespace grangas

@@ -7,6 +7,10 @@
 //   pbc="T T T"
 //   X x y z 1 px py pz                                           (N rows)
 // ASE knows `momenta` and `masses` (not `velo`): with m = 1, get_velocities() returns v.
+// A mixture (Snapshot::species) writes its species' names, masses m_s, momenta m_s v and adds
+// the column radius:R:1 (sigma_s / 2); its LAMMPS rows have type = species + 1, radius
+// sigma_s / 2 and an added mass column before v_time. A gas without species keeps the bytes
+// above (docs/formats.md, "Species").
 // LAMMPS dump, per frame (the 9 header lines MDAnalysis' DumpReader expects):
 //   ITEM: TIMESTEP / step / ITEM: NUMBER OF ATOMS / N / ITEM: BOX BOUNDS pp pp pp / 0 L (x3)
 //   ITEM: ATOMS id type x y z vx vy vz radius v_time / id+1 1 x y z vx vy vz 0.5 t   (N rows)

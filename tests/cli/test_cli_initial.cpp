@@ -91,6 +91,23 @@ TEST_F(CliInitial, AnotherNOrBoxIsRefusedByName) {
                  {"--set", "system.box_length=8"});
 }
 
+// A mixture's file (species names, masses, radii) for a run without [[species]], and a sphere
+// of negative radius whatever the run.
+TEST_F(CliInitial, SpeciesTheRunCannotHaveAreRefused) {
+  const std::string head =
+      "4\nLattice=\"9 0 0 0 9 0 0 0 9\" "
+      "Properties=species:S:1:pos:R:3:masses:R:1:momenta:R:3:radius:R:1 pbc=\"T T T\"\n";
+  write(dir_ / "mix.xyz", head +
+                              "Ar 0.1 0.5 0.5 1 0.1 0 0 0.5\nXe 2.6 0.5 0.5 8 0 0.1 0 1\n"
+                              "Ar 5.1 0.5 0.5 1 0 0 0.1 0.5\nXe 7.6 4.5 0.5 8 0 0 0 1\n");
+  expect_refused(dir_ / "mix.xyz",
+                 "holds 2 species (Ar, Xe); the configuration has no [[species]] to run them");
+  write(dir_ / "neg.xyz", head +
+                              "X 0.1 0.5 0.5 1 0.1 0 0 -0.5\nX 1.6 0.5 0.5 1 0 0.1 0 -0.5\n"
+                              "X 3.1 0.5 0.5 1 0 0 0.1 -0.5\nX 4.6 0.5 0.5 1 0 0 0 -0.5\n");
+  expect_refused(dir_ / "neg.xyz", "its species 'X' has diameter -1 (must be finite and > 0)");
+}
+
 TEST_F(CliInitial, GoodFileRuns) {
   xyz(dir_ / "ok.xyz", 4, 4);
   const fs::path out = dir_ / "out";
