@@ -51,9 +51,33 @@ def _overrides(tables):
 
 
 class Config(Mapping):
-    """A fully resolved configuration; maps table names to dicts of keys (read-only)."""
+    """A run configuration, resolved and checked by the CLI's own reader (io/config).
 
-    def __init__(self, source=None, /, **tables):
+    A read-only mapping of table names to dicts of keys (every key of docs/config.md, with its
+    default where not given).
+
+    Parameters
+    ----------
+    source : None, dict, path or Config, optional
+        None for the defaults; a dict of tables (``{"system": {"restitution": 0.3}}``) or of
+        dotted keys (``{"system.restitution": 0.3}``); a path to a TOML file; or a Config to
+        start from. A value of None means "not given".
+    **tables : dict
+        Tables applied on top, e.g. ``run={"seed": 3}``.
+
+    Raises
+    ------
+    grangas.InputError
+        For bad input, with the CLI's one-line message naming the key and its range.
+
+    Examples
+    --------
+    >>> cfg = grangas.Config(system={"n_particles": 1000, "restitution": 0.3})
+    >>> cfg["system.restitution"], cfg.plan()["collision_time"]  # doctest: +SKIP
+    """
+
+    def __init__(self, source: "Config | Mapping | str | os.PathLike | None" = None, /,
+                 **tables: Mapping) -> None:
         if isinstance(source, Config):
             self._text, self._path = source._text, source._path
             self._overrides = source._overrides + _overrides(tables)
@@ -73,7 +97,7 @@ class Config(Mapping):
         self._dict = json.loads(core.config_json(self._toml))
 
     @classmethod
-    def from_toml(cls, text):
+    def from_toml(cls, text: str) -> "Config":
         """A Config from TOML text (what a config file holds)."""
         c = cls.__new__(cls)
         c._text, c._path, c._overrides = text, None, []
@@ -81,37 +105,48 @@ class Config(Mapping):
         c._dict = json.loads(core.config_json(c._toml))
         return c
 
-    def replace(self, source=None, /, **tables):
+    def replace(self, source: "Mapping | None" = None, /, **tables: Mapping) -> "Config":
         """A new Config with these tables applied on top (same rules as the constructor)."""
         return Config(self, **(dict(source or {}) | tables))
 
-    def to_toml(self):
+    def to_toml(self) -> str:
         """The resolved TOML (what a run writes as config.toml)."""
         return self._toml
 
-    def to_dict(self):
+    def to_dict(self) -> dict:
         """{table: {key: value}} of the resolved configuration (a copy; strength None if unset)."""
         return json.loads(json.dumps(self._dict))
 
-    def save(self, path):
+    def save(self, path: "str | os.PathLike") -> None:
         """Writes the resolved TOML to `path`."""
         with open(path, "w") as f:
             f.write(self._toml)
 
-    def plan(self):
-        """The numbers of run/plan: time unit tau (collision_time), F (strength), kick interval."""
+    def plan(self) -> dict:
+        """The numbers of run/plan for this configuration.
+
+        Returns
+        -------
+        dict
+            ``collision_time`` (the Enskog mean collision time tau, the time unit of every
+            interval in the config, in sigma sqrt(m/T0)), ``strength`` (F of Eq. 3 from the
+            Enskog balance 2F = zeta T), ``kick_interval`` (dt = dtbar N_k / N, time),
+            ``n_particles``, ``box_length``, ``temperature``, ``volume_fraction``, ...
+        """
         return core.plan(self._toml)
 
-    def __getitem__(self, key):
+    def __getitem__(self, key: str):
         """config["system"] -> dict; config["system.restitution"] -> 0.5."""
         table, _, name = key.partition(".")
         value = self._dict[table]
         return json.loads(json.dumps(value)) if not name else value[name]
 
     def __iter__(self):
+        """The table names: system, forcing, run, engine, measure, output, ..."""
         return iter(self._dict)
 
-    def __len__(self):
+    def __len__(self) -> int:
+        """The number of tables."""
         return len(self._dict)
 
     def __eq__(self, other):
@@ -124,3 +159,7 @@ class Config(Mapping):
         s = self._dict["system"]
         return (f"grangas.Config(N={s['n_particles']}, nu={s['volume_fraction']:.4g}, "
                 f"e={s['restitution']}, seed={self._dict['run']['seed']})")
+
+
+def __dir__():
+    return __all__

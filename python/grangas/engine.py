@@ -14,13 +14,38 @@ from .config import Config
 
 __all__ = ["Engine", "Snapshot", "initial_state"]
 
-# Positions, velocities ((N, 3), in id order), ids, time and box of one moment.
 Snapshot = namedtuple("Snapshot", "positions velocities ids time box_length")
+Snapshot.__doc__ = """One moment of a gas: Snapshot(positions, velocities, ids, time, box_length).
+
+Attributes
+----------
+positions : (N, 3) float array
+    Centres in [0, L), sigma; rows in id order unless said otherwise.
+velocities : (N, 3) float array
+    sigma / time.
+ids : (N,) int array
+    The particles' ids.
+time : float
+    sigma sqrt(m/T0).
+box_length : float
+    L, the side of the periodic cube (sigma).
+"""
 
 
-def initial_state(config=None):
-    """The CLI's start for `config`: fcc lattice positions and Maxwellian velocities (seed of
-    run.seed, T of the plan, zero momentum) as two (N, 3) arrays."""
+def initial_state(config: "Config | dict | None" = None) -> tuple:
+    """The CLI's initial state for `config`.
+
+    Parameters
+    ----------
+    config : Config or dict, optional
+        The configuration (None: the defaults).
+
+    Returns
+    -------
+    tuple of two (N, 3) arrays
+        fcc lattice positions in the config's box (sigma) and Maxwellian velocities of the
+        seed ``run.seed`` at the plan's temperature with zero total momentum (sigma/time).
+    """
     cfg = config if isinstance(config, Config) else Config(config)
     plan = cfg.plan()
     return (core.lattice_positions(plan["n_particles"], plan["box_length"]),
@@ -57,8 +82,44 @@ def _inside_implied_box(positions, plan):
 
 
 class Engine:
-    """Engine(positions, velocities, box_length=..., restitution=..., noise_strength=...).
+    """The event-driven engine of ``grangas run`` on numpy arrays.
 
+    Parameters
+    ----------
+    positions, velocities : (N, 3) arrays
+        The state: centres (sigma) and velocities (sigma/time), N >= 2.
+    box_length : float, optional
+        L of the periodic cube (sigma); positions outside [0, L) are wrapped into it. Without
+        it, the box of the config (N at its volume fraction), and positions outside it are
+        refused.
+    restitution : float, optional
+        e of every collision (``system.restitution``).
+    noise_strength : float, optional
+        F of Eq. 3 (``forcing.strength``); turns the white-noise kicks of Eq. 4 on.
+    temperature : float, optional
+        Kicks with the F of the Enskog balance at this T (``forcing.temperature``).
+    kick_interval : float, optional
+        dtbar in mean collision times (``forcing.kick_interval``).
+    kicked : int, optional
+        N_k, particles kicked per kick (``forcing.kicked``).
+    seed : int, optional
+        ``run.seed`` of the kicks' random numbers.
+    collapse_guard : float, optional
+        ``engine.collapse_guard``.
+    config : Config or dict, optional
+        Every other key; the keywords above override it.
+    start_time : float, optional
+        The time of the state (continuing an earlier one), finite and >= 0.
+    kick_step : int, optional
+        Kicks already done (continuing an earlier state).
+
+    Raises
+    ------
+    grangas.InputError
+        For a state the engine cannot run, naming the particle and the value.
+
+    Notes
+    -----
     Keyword form: forcing is on when `noise_strength` (F of Eq. 3) or `temperature` (F from
     the Enskog balance at that T) is given; `kick_interval` is dtbar in mean collision times
     and `kicked` N_k, as in the config. Or pass ``config=`` (a Config or dict) for every key;
@@ -93,8 +154,10 @@ class Engine:
             start_time, "start_time"), int(kick_step))
 
     @classmethod
-    def from_config(cls, config=None, positions=None, velocities=None):
-        """An Engine of `config` started, unless given, from the CLI's initial state."""
+    def from_config(cls, config: "Config | dict | None" = None, positions: "np.ndarray | None" = None,
+                    velocities: "np.ndarray | None" = None) -> "Engine":
+        """An Engine of `config` (every key), started from `positions` and `velocities` or,
+        where not given, from the CLI's initial state (:func:`initial_state`)."""
         cfg = config if isinstance(config, Config) else Config(config)
         if positions is None or velocities is None:
             p0, v0 = initial_state(cfg)
@@ -102,30 +165,50 @@ class Engine:
             velocities = v0 if velocities is None else velocities
         return cls(positions, velocities, config=cfg)
 
-    def advance_to(self, t):
+    def advance_to(self, t: float) -> "Engine":
         """Processes every event before t, then brings all particles to time t.
 
-        InputError unless t is finite, not before ``time`` and within the end the engine's
-        double-precision clock resolves (2^52 1e-4 / N mean collision times)."""
+        Parameters
+        ----------
+        t : float
+            The time to reach, in sigma sqrt(m/T0) (``plan["collision_time"]`` is tau).
+
+        Returns
+        -------
+        Engine
+            self.
+
+        Raises
+        ------
+        grangas.InputError
+            Unless t is finite, not before ``time`` and within what the engine's
+            double-precision clock resolves (2^52 1e-4 / N mean collision times).
+        grangas.CollapseError
+            For an inelastic collapse the guard could not stop.
+        """
         t = float(t)
         core.check_advance_to(self.time, t, self.plan["collision_time"], len(self))
         self._e.advance_to(t)
         return self
 
     @property
-    def time(self):
+    def time(self) -> float:
+        """The engine's time, sigma sqrt(m/T0)."""
         return self._e.time
 
     @property
-    def box_length(self):
+    def box_length(self) -> float:
+        """L, the side of the periodic cube (sigma)."""
         return self._e.box_length
 
     @property
-    def kick_step(self):
+    def kick_step(self) -> int:
+        """Kicks done so far (the counter of the kicks' random numbers)."""
         return self._e.kick_step
 
     @property
-    def noise_strength(self):
+    def noise_strength(self) -> float:
+        """F of Eq. 3 (settable: a finite F >= 0; 0 turns the kicks off)."""
         return self._e.noise_strength
 
     @noise_strength.setter
@@ -133,29 +216,45 @@ class Engine:
         self._e.noise_strength = _number(f, "noise_strength")
 
     @property
-    def stats(self):
-        """Cumulative counters: collisions, kicks, injected / dissipated energy, virial, ..."""
+    def stats(self) -> dict:
+        """Cumulative counters since the start: ``collisions``, ``guarded_collisions``,
+        ``kicks``, ``kick_events``, ``cell_crossings``, ``stale_events``, ``rebuilds``,
+        ``injected_energy`` and ``dissipated_energy`` (m sigma^2/time^2), the collisional
+        ``virial`` and ``ke_integral`` (the time integral of the kinetic energy)."""
         return self._e.stats
 
-    def __len__(self):
+    def __len__(self) -> int:
+        """N, the number of particles."""
         return self._e.size
 
-    def kinetic_energy(self):
+    def __repr__(self) -> str:
+        return (f"grangas.Engine(N={len(self)}, L={self.box_length:.6g}, "
+                f"e={self.config['system.restitution']}, F={self.noise_strength:.6g}, "
+                f"time={self.time:.6g}, collisions={self.stats['collisions']})")
+
+    def kinetic_energy(self) -> float:
+        """Total kinetic energy sum m v^2 / 2 now (m sigma^2/time^2)."""
         return self._e.kinetic_energy()
 
-    def momentum(self):
+    def momentum(self) -> np.ndarray:
+        """Total momentum (3 components, m sigma/time); conserved by collisions and the
+        pairwise kicks."""
         return self._e.momentum()
 
-    def temperature(self):
-        """T of Eq. 6 now (variance per component about the mean velocity)."""
+    def temperature(self) -> float:
+        """T of Eq. 6 now (variance per component about the mean velocity), m (sigma/time)^2."""
         return core.measure.thermal_state(self.snapshot().velocities)[1]
 
-    def min_pair_distance(self):
+    def min_pair_distance(self) -> float:
         """The smallest centre distance over all pairs now (minimum image, in sigma; O(N^2)):
         >= 1 up to the contact round-off (~1e-9) while the spheres do not overlap."""
         return self._e.min_pair_distance()
 
-    def snapshot(self):
-        """Snapshot(positions, velocities, ids, time, box_length), arrays in id order."""
+    def snapshot(self) -> Snapshot:
+        """The state now as a :class:`Snapshot`, arrays in id order."""
         pos, vel, ids, t = self._e.snapshot()
         return Snapshot(pos, vel, ids, t, self.box_length)
+
+
+def __dir__():
+    return __all__

@@ -26,17 +26,9 @@ class Estimate(dict):
     as a number it is its mean: ``float(e)``, ``e < 0.05``, ``round(e, 3)``,
     ``math.isfinite(e)``. It prints as mean ± error with the error to two significant digits
     (``0.0383 ± 0.0021``); a format spec applies to both (``f"{e:.3f}"`` gives
-    ``0.038 ± 0.002``).
-
-    Attributes
-    ----------
-    mean : float
-        The mean over data sets (NaN where summary.json has null).
-    error : float
-        The standard error of the mean ``se`` (Flyvbjerg-Petersen blocking, which allows for
-        correlated data sets); ``std`` for an entry without ``se``.
-    std : float
-        The sample standard deviation over data sets: the paper's error bars (Sec. II).
+    ``0.038 ± 0.002``). The error is ``se``, the standard error of the mean from the
+    Flyvbjerg-Petersen blocking (it allows for correlated data sets); ``std`` is the spread
+    over data sets, the paper's error bars (Sec. II).
 
     Examples
     --------
@@ -50,21 +42,24 @@ class Estimate(dict):
     __hash__ = None  # a dict: mutable, not hashable
 
     @classmethod
-    def is_entry(cls, value):
+    def is_entry(cls, value) -> bool:
         """True for a summary.json entry that carries a mean and its error."""
         return isinstance(value, Mapping) and "mean" in value and ("se" in value or
                                                                    "std" in value)
 
     @property
-    def mean(self):
+    def mean(self) -> float:
+        """The mean over data sets (NaN where it is null)."""
         return _num(self.get("mean"))
 
     @property
-    def std(self):
+    def std(self) -> float:
+        """The sample standard deviation over data sets (the paper's error bars)."""
         return _num(self.get("std"))
 
     @property
-    def error(self):
+    def error(self) -> float:
+        """The standard error of the mean, ``se`` (``std`` for an entry without it)."""
         return _num(self["se"]) if "se" in self else self.std
 
     def __float__(self):
@@ -127,3 +122,7 @@ def _with_estimates(value):
     if isinstance(value, list):
         return [_with_estimates(v) for v in value]
     return value
+
+
+def __dir__():
+    return __all__

@@ -2,10 +2,14 @@
 or nothing. The C++ side calls back at every equilibration stage and data set."""
 import sys
 
+__all__ = ["make_reporter"]
 
-def make_reporter(progress):
-    """progress: True (a tqdm bar, or plain lines on stderr without tqdm), False/None, or a
-    callable(done, total, status) with done/total the fraction of the run's work."""
+
+def make_reporter(progress) -> tuple:
+    """(report, close) for `progress`: True (a tqdm bar, or plain lines on stderr without
+    tqdm), False/None, or a callable(done, total, status). `total` is the number of replicas
+    and `done` the sum of their finished fractions (0 <= done <= total, ending at total), so
+    done/total is the fraction of the run's work (docs/python.md)."""
     if progress is None or progress is False:
         return None, lambda: None
     if callable(progress):
@@ -25,3 +29,7 @@ def make_reporter(progress):
         bar.refresh()
 
     return update, bar.close
+
+
+def __dir__():
+    return __all__

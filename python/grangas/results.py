@@ -13,7 +13,29 @@ import numpy as np
 
 from ._core import InputError
 
+__all__ = ["Curve", "curve_names", "numeric_datasets", "read_config_text", "read_curve",
+           "read_scalars"]
+
 Curve = namedtuple("Curve", "name axis_name axis mean std per_set count attrs")
+Curve.__doc__ = """One curve of results.h5 (``Run.curve``).
+
+Attributes
+----------
+name : str
+    "group/name", e.g. "distribution/f".
+axis_name : str or None
+    The axis, e.g. "c", "k", "r"; "index" for a per-data-set scalar.
+axis : (n,) array
+    Its values.
+mean, std : (n,) arrays
+    Mean and sample standard deviation over data sets (the paper's error bars, Sec. II).
+per_set : (M, n) array
+    One row per data set (one row in all for ``pooled_counts``).
+count : (n,) int array
+    Data sets contributing to each entry.
+attrs : dict
+    ``quantity``, ``units``, ``equation`` (the paper's), ``axis``, ``std_is``, ...
+"""
 
 
 def _text(v):
@@ -54,7 +76,8 @@ def _open(path):
                          f"{type(e).__name__}: {why}") from None
 
 
-def curve_names(path):
+def curve_names(path) -> list:
+    """The names ("group/name") of the curves in results.h5 at `path`."""
     with _open(path) as f:
         return _walk(f)[0]
 
@@ -96,18 +119,19 @@ def _curve(f, name):
     return c
 
 
-def read_curve(path, name):
+def read_curve(path, name: str) -> Curve:
+    """The :class:`Curve` `name` ("distribution/f", or "f" when unique) of results.h5."""
     with _open(path) as f:
         return _curve(f, _resolve(_walk(f)[0], name))
 
 
-def read_config_text(path):
+def read_config_text(path) -> str:
     """The resolved configuration (TOML text) that results.h5 stores as /config_toml."""
     with _open(path) as f:
         return _text(f["config_toml"][()])
 
 
-def numeric_datasets(path):
+def numeric_datasets(path) -> dict:
     """Every numeric dataset of results.h5 as {"group/name": float64 array}."""
     out = {}
     with _open(path) as f:
@@ -118,6 +142,11 @@ def numeric_datasets(path):
     return out
 
 
-def read_scalars(path):
+def read_scalars(path) -> dict:
+    """The 0-d numbers of results.h5 (fits such as "correlation/alpha") as {name: value}."""
     with _open(path) as f:
         return {n: f[n][()].item() for n in _walk(f)[1] if f[n].dtype.kind in "iufb"}
+
+
+def __dir__():
+    return __all__

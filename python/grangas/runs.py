@@ -9,9 +9,12 @@ of the analysis directory (results.h5 and summary.json, no config.toml of its ow
 """
 import json
 import math
+import os
 import signal
 import warnings
 from pathlib import Path
+
+import numpy as np
 
 from ._core import core
 from .config import Config, _overrides
@@ -23,20 +26,65 @@ __all__ = ["Run", "analyze", "load", "run", "resume"]
 
 
 class Run:
-    """A run directory: summary, config, curves of results.h5, trajectories (docs/python.md)."""
+    """A run directory (or the output of :func:`analyze`) as Python objects.
 
-    def __init__(self, path, exit_code=0):
+    What ``grangas run`` wrote there: summary.json (:attr:`summary`), config.toml
+    (:attr:`config`), the curves of results.h5 (:meth:`curve`, :meth:`to_xarray`,
+    :meth:`to_dataframe`) and, with ``output.snapshots = true``, the trajectory
+    (:meth:`trajectory`, :meth:`universe`, :meth:`to_gsd`). Files are read when asked for.
+
+    ``len(run)`` is the number of data sets; iterating gives each data set's quantities as an
+    ``xarray.Dataset`` (``run.to_xarray().isel(data_set=j)``); two Runs are equal when they
+    are the same directory.
+
+    Parameters
+    ----------
+    path : str or Path
+        The directory.
+    exit_code : int, optional
+        The run's exit code: 0, or 3 (an inelastic collapse: what was measured is kept).
+
+    Raises
+    ------
+    grangas.InputError
+        If `path` holds neither a run (config.toml) nor an analysis (summary.json of
+        ``grangas analyze``).
+    """
+
+    def __init__(self, path: "str | os.PathLike", exit_code: int = 0) -> None:
         self.path = Path(path)
         self.exit_code = exit_code  # EXIT_OK, or EXIT_COLLAPSE (3): partial results
         if not (self.path / "config.toml").is_file() and self.source is None:
             raise core.InputError(f"'{self.path}' holds no run (no config.toml) and no analysis "
                                   f"(no summary.json written by grangas analyze)")
 
-    def __repr__(self):
-        return f"grangas.Run('{self.path}')"
+    def __repr__(self) -> str:
+        try:
+            s = self.summary
+            what = (f"N={s['n_particles']}, nu={s['volume_fraction']:.4g}, "
+                    f"e={s['restitution']}, data_sets={self.data_sets}, "
+                    f"status={s.get('status', 'ok')!r}")
+        except (OSError, KeyError, TypeError, ValueError):  # not finished, or no summary
+            what = "no summary.json"
+        return f"grangas.Run('{self.path}', {what})"
+
+    def __len__(self) -> int:
+        """The number of data sets measured (summary.json's ``data_sets``)."""
+        return self.data_sets
+
+    def __iter__(self):
+        """Each data set's quantities, ``to_xarray().isel(data_set=j)`` for j = 0, 1, ..."""
+        ds = self.to_xarray()
+        return (ds.isel(data_set=j) for j in range(ds.sizes["data_set"]))
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Run) and self.path.resolve() == other.path.resolve()
+
+    def __hash__(self) -> int:
+        return hash(self.path.resolve())
 
     @property
-    def source(self):
+    def source(self) -> "Path | None":
         """The run directory an ``analyze`` output measured (a Path); None for a run."""
         try:
             return Path(json.loads((self.path / "summary.json").read_text())["analysis"]["source"])
@@ -44,7 +92,7 @@ class Run:
             return None
 
     @property
-    def config(self):
+    def config(self) -> Config:
         """The run's Config; for an analysis, the run's with the measure overrides applied."""
         if (self.path / "config.toml").is_file():
             return Config(self.path / "config.toml")
@@ -66,7 +114,7 @@ class Run:
         return path
 
     @property
-    def summary(self):
+    def summary(self) -> dict:
         """summary.json as a dict (read again when the file changes); every entry with a mean
         and an error (``summary["sonine"]["a2"]``) is an :class:`Estimate`: that dict, and a
         number that prints as ``0.0383 ± 0.0021``."""
@@ -84,7 +132,7 @@ class Run:
             cache[key] = read(f)
         return cache[key]
 
-    def value(self, dotted, default=None):
+    def value(self, dotted: str, default=None) -> object:
         """A summary.json entry by its dotted key ("sonine.a2.mean"); `default` where it is
         absent or null."""
         node = self.summary
@@ -94,7 +142,7 @@ class Run:
             node = node[key]
         return default if node is None else node
 
-    def number(self, dotted):
+    def number(self, dotted: str) -> float:
         """A summary.json number by its dotted key, NaN where it is absent or not a number."""
         try:
             return float(self.value(dotted))
@@ -102,36 +150,40 @@ class Run:
             return math.nan
 
     @property
-    def method(self):
+    def method(self) -> str:
         """What made the run: "md" (grangas run) or "dsmc" (grangas dsmc)."""
         return str(self.summary.get("method", "md")).lower()
 
     @property
-    def restitution(self):
+    def restitution(self) -> float:
+        """e of the run."""
         return float(self.summary["restitution"])
 
     @property
-    def volume_fraction(self):
+    def volume_fraction(self) -> float:
+        """nu of the run."""
         return float(self.summary["volume_fraction"])
 
     @property
-    def n_particles(self):
+    def n_particles(self) -> int:
+        """N of the run."""
         return int(self.summary["n_particles"])
 
     @property
-    def box_length(self):
+    def box_length(self) -> float:
+        """L of the run (sigma); NaN where summary.json has none."""
         return self.number("box_length")
 
     @property
-    def data_sets(self):
+    def data_sets(self) -> int:
         """Data sets measured (summary.json's samples)."""
         return int(self.summary.get("data_sets", self.summary.get("samples", 0)))
 
-    def has(self, dataset):
+    def has(self, dataset: str) -> bool:
         """True if results.h5 holds the numeric dataset `dataset` ("distribution/c")."""
         return dataset in self._numeric()
 
-    def array(self, dataset):
+    def array(self, dataset: str) -> np.ndarray:
         """A numeric dataset of results.h5 by its path ("correlation/parallel/mean"), float64."""
         arrays = self._numeric()
         if dataset not in arrays:
@@ -142,44 +194,64 @@ class Run:
         return self._cached("results.h5", results.numeric_datasets)
 
     @property
-    def results_file(self):
+    def results_file(self) -> Path:
+        """The path of the run's results.h5."""
         return self.path / "results.h5"
 
-    def curves(self):
+    def curves(self) -> list:
         """Names ("group/name") of the curves in results.h5."""
         return results.curve_names(self.results_file)
 
-    def curve(self, name):
-        """A Curve(name, axis_name, axis, mean, std, per_set, count, attrs); `name` is
-        "distribution/f" or, when unique, "f"."""
+    def curve(self, name: str) -> results.Curve:
+        """One curve of results.h5.
+
+        Parameters
+        ----------
+        name : str
+            "group/name" ("distribution/f") or, when unique, "f".
+
+        Returns
+        -------
+        Curve
+            ``Curve(name, axis_name, axis, mean, std, per_set, count, attrs)``: numpy arrays,
+            ``per_set`` [data sets x axis], ``std`` the sample std over data sets (the
+            paper's error bars), ``attrs`` with ``quantity``, ``units``, ``equation``.
+
+        Raises
+        ------
+        KeyError
+            For a name results.h5 does not hold (the message lists the curves).
+        grangas.InputError
+            For a missing, truncated or damaged results.h5, naming it.
+        """
         return results.read_curve(self.results_file, name)
 
-    def scalars(self):
+    def scalars(self) -> dict:
         """The scalars of results.h5 as {"group/name": value}."""
         return results.read_scalars(self.results_file)
 
-    def to_xarray(self):
+    def to_xarray(self) -> "xarray.Dataset":
         """Every quantity of results.h5 as one xarray.Dataset on a shared ``data_set``
         dimension (grangas.tables)."""
         return tables.to_xarray(self.results_file)
 
-    def to_dataframe(self):
+    def to_dataframe(self) -> "pandas.DataFrame":
         """One row per data set: every per-data-set quantity of results.h5 (grangas.tables)."""
         return tables.to_dataframe(self.results_file)
 
-    def universe(self, replica=None, **kwargs):
+    def universe(self, replica: "int | None" = None, **kwargs) -> "MDAnalysis.Universe":
         """trajectory.h5 as an MDAnalysis Universe (reduced units kept); `replica` picks one of
         a run with run.replicas > 1 (default 0)."""
         from .trajectory import universe
         return universe(self._trajectory(replica), **kwargs)
 
-    def trajectory(self, engine_order=False, replica=None):
+    def trajectory(self, engine_order: bool = False, replica: "int | None" = None) -> list:
         """[Snapshot] of trajectory.h5 (h5py), in id order; engine_order=True gives the
         particles in the order the run measured them (grangas.measure then repeats its sums)."""
         from .trajectory import read_frames
         return read_frames(self._trajectory(replica), engine_order)
 
-    def to_gsd(self, path, replica=None):
+    def to_gsd(self, path: "str | os.PathLike", replica: "int | None" = None) -> "str | os.PathLike":
         """Writes trajectory.h5 as a GSD file (HOOMD-blue, OVITO) and returns its path."""
         from .trajectory import write_gsd
         return write_gsd(self._trajectory(replica), path)
@@ -201,9 +273,22 @@ def _one_line(e):
     return " ".join(str(e).split()) or type(e).__name__
 
 
-def load(path):
-    """The run in directory `path`; its config.toml and summary.json are read now, so that a
-    damaged file raises InputError naming it here rather than later."""
+def load(path: "str | os.PathLike") -> Run:
+    """The run (or analysis) in directory `path`.
+
+    Its config.toml and summary.json are read now, so that a damaged file raises
+    ``grangas.InputError`` naming it here rather than later.
+
+    Parameters
+    ----------
+    path : str or Path
+        A directory written by ``grangas run``, ``grangas dsmc``, ``grangas analyze`` or
+        :func:`run`.
+
+    Returns
+    -------
+    Run
+    """
     r = Run(path)
     if (r.path / "config.toml").is_file():
         r.config  # noqa: B018 -- parses it: InputError with the CLI's message
@@ -220,11 +305,31 @@ def _threads(threads):
     return threads
 
 
-def analyze(path, out=None, measure=None, **keys):
-    """Re-measures the run in `path` from its stored snapshots (``grangas analyze``): `measure`
-    (a dict) and keyword arguments are [measure] keys, e.g. ``analyze(d, speed_bin=0.05)``;
-    results go to `out` (default <path>/analysis). Returns the Run of `out`; the same bad input
-    as the CLI raises InputError with its message."""
+def analyze(path: "str | os.PathLike", out: "str | os.PathLike | None" = None,
+            measure: "dict | None" = None, **keys) -> Run:
+    """Re-measures a run from its stored snapshots, as ``grangas analyze`` does.
+
+    Parameters
+    ----------
+    path : str or Path
+        A run written with ``output.snapshots = true``.
+    out : str or Path, optional
+        Where the analysis goes (default ``<path>/analysis``).
+    measure : dict, optional
+        [measure] keys to change (docs/config.md).
+    **keys
+        More [measure] keys, e.g. ``analyze(d, speed_bin=0.05)``.
+
+    Returns
+    -------
+    Run
+        The Run of `out` (results.h5 and summary.json; ``.source`` is `path`).
+
+    Raises
+    ------
+    grangas.InputError
+        For the same bad input as the CLI, with its message.
+    """
     sets = _overrides({"measure": dict(measure or {}) | keys})
     return Run(core.analyze_run(str(path), "" if out is None else str(out), sets))
 
@@ -258,9 +363,50 @@ def _finish(out, rc):
     return Run(out, rc)
 
 
-def run(config=None, out=None, progress=True, threads=0, **tables):
-    """Runs `config` (Config, dict, TOML path or None; keyword tables on top) into directory
-    `out` (default grangas-out/<time>, as the CLI) and returns its Run."""
+def run(config: "Config | dict | str | os.PathLike | None" = None,
+        out: "str | os.PathLike | None" = None, progress=True, threads: int = 0,
+        **tables) -> Run:
+    """Runs a simulation with the run driver of ``grangas run`` and returns its Run.
+
+    The same config and seed give the CLI's summary.json and results.h5 bit for bit (apart
+    from wall-clock fields). Ctrl-C (or "interrupt kernel") stops it at its next boundary
+    with a checkpoint and raises KeyboardInterrupt naming the directory; :func:`resume`
+    continues it.
+
+    Parameters
+    ----------
+    config : Config, dict, path or None, optional
+        The configuration (as :class:`Config` takes it); None for the defaults.
+    out : str or Path, optional
+        The run directory (default ``grangas-out/<time>``, as the CLI); it must not hold a
+        run.
+    progress : bool or callable, optional
+        True: a tqdm bar (a widget in Jupyter); False: nothing; or a callable
+        ``progress(done, total, status)``, called from the calling thread at every
+        equilibration stage and data set (a cooling run: every sample) and every
+        ``output.progress_seconds`` inside an interval. ``total`` is the number of replicas
+        (``run.replicas``) and ``done`` the sum of the replicas' finished fractions of their
+        work, so 0 <= done <= total, done never decreases and ends equal to total;
+        ``status`` is text such as ``"equilibrating"`` or ``"T = 0.9539"``.
+    threads : int, optional
+        What the CLI's ``--threads`` takes (1 to 256), or 0 for the config's
+        ``engine.threads``.
+    **tables : dict
+        Config tables on top of `config`, e.g. ``system={"restitution": 0.3}``.
+
+    Returns
+    -------
+    Run
+        The finished run (``exit_code`` 3 after an inelastic collapse, with a
+        RuntimeWarning: what was measured is kept).
+
+    Raises
+    ------
+    grangas.InputError
+        For bad input, with the CLI's message.
+    KeyboardInterrupt
+        After Ctrl-C, once the checkpoint is written.
+    """
     threads = _threads(threads)
     cfg = Config(config, **tables)
     out = str(out) if out is not None else core.default_out_dir()
@@ -269,8 +415,13 @@ def run(config=None, out=None, progress=True, threads=0, **tables):
     return _finish(out, rc)
 
 
-def resume(path, progress=True, threads=0):
-    """Continues the stopped run in `path` from its checkpoints (bit for bit) to its end."""
+def resume(path: "str | os.PathLike", progress=True, threads: int = 0) -> Run:
+    """Continues the stopped run in `path` from its checkpoints to its end, bit for bit as if
+    it had not stopped; `progress` and `threads` as in :func:`run`. Returns its Run."""
     threads = _threads(threads)
     rc = _drive(path, lambda cb: core.resume_simulation(str(path), cb, threads), progress)
     return _finish(str(path), rc)
+
+
+def __dir__():
+    return __all__

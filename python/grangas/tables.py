@@ -100,7 +100,7 @@ def _add_curve(b, f, name, m):
     b.add(stem + "_std", cols, std, attrs | _attrs(g["std"].attrs, ("std_is",)))
 
 
-def to_xarray(path):
+def to_xarray(path) -> "xarray.Dataset":
     """results.h5 at `path` as one xarray.Dataset (see the module's docstring); InputError
     naming the file if it cannot be read."""
     import xarray as xr
@@ -127,7 +127,7 @@ def to_xarray(path):
         return xr.Dataset(data, coords=b.coords, attrs=_run_attrs(f))
 
 
-def to_dataframe(path):
+def to_dataframe(path) -> "pandas.DataFrame":
     """One row per data set (index ``data_set``): every per-data-set scalar of results.h5
     under its to_xarray name (time, temperature, n_particles, thermo_pressure, ...), and the
     Sonine coefficients of every data set as a1 ... aK (Eq. 20, summary.json's sonine) and
@@ -152,3 +152,7 @@ def to_dataframe(path):
                  f"contact_{int(kind)}"] = v.values[:, j]
     frame = pd.DataFrame(cols, index=pd.Index(ds["data_set"].values, name="data_set"))
     return frame
+
+
+def __dir__():
+    return __all__

@@ -9,6 +9,8 @@ import numpy as np
 
 from .engine import Snapshot
 
+__all__ = ["read_frames", "species", "universe", "write_gsd"]
+
 
 def _frames(f, engine_order=False):
     part = f["particles/all"]
@@ -26,7 +28,7 @@ def _frames(f, engine_order=False):
         yield int(steps[k]), Snapshot(pos[k][rows], vel[k][rows], ids[rows], float(times[k]), L)
 
 
-def species(path_or_file):
+def species(path_or_file) -> tuple:
     """(types, typeid, diameter, mass) of trajectory.h5's particles in id order: a mixture's
     species names and per-particle species index, diameter and mass (its H5MD ``species``
     enumeration, ``diameter`` and ``mass``), or one type "A" of diameter 1 and mass 1 for the
@@ -52,14 +54,14 @@ def species(path_or_file):
     return types, typeid, diameter, mass
 
 
-def read_frames(path, engine_order=False):
+def read_frames(path, engine_order: bool = False) -> list:
     """[Snapshot] of every frame, in id order; with engine_order, in the order the run's
     samplers summed the particles (the same sums bit for bit)."""
     with h5py.File(path, "r") as f:
         return [s for _, s in _frames(f, engine_order)]
 
 
-def universe(path, **kwargs):
+def universe(path, **kwargs) -> "MDAnalysis.Universe":
     """MDAnalysis.Universe of trajectory.h5 with the particles' masses, radii (diameter / 2)
     and species names as atom types (unit masses, radius 1/2 and type "A" without species);
     keywords go to Universe. (H5MD holds no topology: MDAnalysis needs MINIMAL and n_atoms.)"""
@@ -77,7 +79,7 @@ def universe(path, **kwargs):
     return u
 
 
-def write_gsd(h5_path, gsd_path):
+def write_gsd(h5_path, gsd_path) -> "str | os.PathLike":
     """Every frame of trajectory.h5 into a GSD file in HOOMD's schema: particles/types (the
     species names; "A" for the one-species gas), typeid, diameter and mass (1 and 1 without
     species); the simulation time of a frame is its log entry "grangas/time"."""
@@ -103,3 +105,7 @@ def write_gsd(h5_path, gsd_path):
             fr.log["grangas/time"] = np.array([s.time])
             out.append(fr)
     return gsd_path
+
+
+def __dir__():
+    return __all__
