@@ -10,7 +10,7 @@
 //
 // Mixtures: xi_i is a momentum increment, the same random force on every grain whatever its
 // mass (the MD's kicks, engine/kicks.cpp, Barrat & Trizac's convention), so a grain of species
-// s changes velocity by (xi_i - <xi>) / m_s and gains 3 F h / m_s of energy in the mean: the
+// s changes velocity by (xi_i - ⟨xi⟩) / m_s and gains 3 F h / m_s of energy in the mean: the
 // total momentum sum m v is kept and a species is heated in proportion to 1/m_s. Unit masses
 // give the one-species numbers bit for bit.
 //
