@@ -8,6 +8,7 @@ set(GRANGAS_IO_SOURCES
   config_json.cpp
   config_reader.cpp
   config_schema.cpp
+  config_species.cpp
   config_tables.cpp
   config_toml.cpp
   error_text.cpp

@@ -18,12 +18,13 @@
 
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
-#include "io/protocol.hpp"
 #include "io/config_reader.hpp"
 #include "io/config_schema.hpp"
+#include "io/config_species.hpp"
 #include "io/config_tables.hpp"
 #include "io/error_text.hpp"
 #include "io/initial_state_file.hpp"
+#include "io/protocol.hpp"
 
 namespace grangas {
 
@@ -69,9 +70,37 @@ toml::table override_value(std::string_view value) {
   return t;
 }
 
+// `--set species.NAME.key=value`: the key of the [[species]] table named NAME (a sweep axis
+// over one species' mass or diameter).
+bool apply_species_override(toml::table& root, std::string_view item, std::string_view path,
+                            std::string_view value) {
+  const size_t d1 = path.find('.'), d2 = path.find('.', d1 + 1);
+  if (d1 == std::string_view::npos || d2 == std::string_view::npos ||
+      path.substr(0, d1) != "species")
+    return false;
+  const std::string name(path.substr(d1 + 1, d2 - d1 - 1)), key(path.substr(d2 + 1));
+  toml::array* list = root.get_as<toml::array>("species");
+  toml::table* target = nullptr;
+  for (size_t i = 0; list != nullptr && i < list->size(); ++i) {
+    toml::table* t = list->get(i)->as_table();
+    const auto* n = t == nullptr ? nullptr : t->get_as<std::string>("name");
+    if (n != nullptr && n->get() == name) target = t;
+  }
+  if (target == nullptr || key.empty() || key.find('.') != std::string::npos)
+    throw InputError(fmt::format(
+        "--set '{}': {}", quote_value(item),
+        target == nullptr ? "no [[species]] table has name = \"" + quote_value(name) + "\""
+                          : std::string("must be species.NAME.key=value")));
+  toml::table parsed = override_value(value);
+  parsed.get("v")->visit([&](auto& node) { target->insert_or_assign(key, node); });
+  return true;
+}
+
 void apply_override(toml::table& root, std::string_view item) {
   const size_t eq = item.find('=');
   const std::string_view path = trim(item.substr(0, std::min(eq, item.size())));
+  if (eq != std::string_view::npos && apply_species_override(root, item, path, item.substr(eq + 1)))
+    return;
   const size_t dot = path.find('.');
   if (eq == std::string_view::npos || dot == std::string_view::npos ||
       path.find('.', dot + 1) != std::string_view::npos || dot == 0 || dot + 1 == path.size()) {
@@ -92,12 +121,14 @@ void apply_override(toml::table& root, std::string_view item) {
 }
 
 // Any two of (N, nu, L) fix the third; a lone one is completed from the defaults,
-// keeping the default volume fraction when N or L is given.
-void resolve_system(const SystemGiven& g, SystemConfig& s) {
+// keeping the default volume fraction when N or L is given. nu = N pi <sigma^3> / (6 L^3),
+// sigma3 = <sigma^3> of a mixture's species (exactly 1 for the one kind of sphere, so these
+// products are today's bits).
+void resolve_system(const SystemGiven& g, SystemConfig& s, double sigma3) {
   const SystemConfig defaults;
   constexpr double kPi = std::numbers::pi;
   auto n_from = [&](double nu, double l, const std::string& origin) {
-    const double n = 6.0 * nu * l * l * l / kPi;
+    const double n = 6.0 * nu * l * l * l / (kPi * sigma3);
     if (!(n >= 1.5)) {
       throw InputError(fmt::format("system.n_particles = {}{} must be an integer >= 2",
                                    std::llround(n), origin));
@@ -109,7 +140,7 @@ void resolve_system(const SystemGiven& g, SystemConfig& s) {
     return static_cast<int64_t>(std::llround(n));
   };
   auto l_from = [&](int64_t n, double nu) {
-    return std::cbrt(static_cast<double>(n) * kPi / (6.0 * nu));
+    return std::cbrt(static_cast<double>(n) * kPi * sigma3 / (6.0 * nu));
   };
   const std::string lone_origin =
       " (set from the defaults; give two of n_particles, "
@@ -119,7 +150,7 @@ void resolve_system(const SystemGiven& g, SystemConfig& s) {
     s.volume_fraction = *g.volume_fraction;
     s.box_length = *g.box_length;
     const double l3 = s.box_length * s.box_length * s.box_length;
-    const double n_implied = 6.0 * s.volume_fraction * l3 / kPi;
+    const double n_implied = 6.0 * s.volume_fraction * l3 / (kPi * sigma3);
     if (!(std::fabs(static_cast<double>(s.n_particles) - n_implied) <= 0.5)) {
       throw InputError(fmt::format(
           "system.n_particles = {}, system.volume_fraction = {} and system.box_length = {} "
@@ -129,7 +160,7 @@ void resolve_system(const SystemGiven& g, SystemConfig& s) {
   } else if (g.n_particles && g.box_length) {
     s.n_particles = *g.n_particles;
     s.box_length = *g.box_length;
-    s.volume_fraction = static_cast<double>(s.n_particles) * kPi /
+    s.volume_fraction = static_cast<double>(s.n_particles) * kPi * sigma3 /
                         (6.0 * s.box_length * s.box_length * s.box_length);
     check_volume_fraction("system.volume_fraction", s.volume_fraction,
                           fmt::format(" (from system.n_particles = {} and system.box_length = {})",
@@ -201,8 +232,11 @@ void check_cooling(const Config& c) {
     throw InputError(fmt::format(
         "forcing.kind = \"{}\" is not allowed with run.protocol = \"cooling\" (set it to none)",
         c.forcing.kind));
-  if (!(c.system.restitution < 1))
-    throw InputError("system.restitution = 1 with run.protocol = \"cooling\": must be < 1");
+  if (!dissipative(c))
+    throw InputError(c.species.empty()
+                         ? "system.restitution = 1 with run.protocol = \"cooling\": must be < 1"
+                         : "system.restitution = 1 and every [[restitution_pairs]] restitution = 1 "
+                           "with run.protocol = \"cooling\": some pair must have e < 1");
   if (c.run.replicas != 1 && !c.system.initial.empty())
     throw InputError(fmt::format(
         "run.replicas = {} with run.protocol = \"cooling\" and system.initial: must be 1 (every "
@@ -274,11 +308,14 @@ Config parse_document(std::string_view text, std::string_view source,
   if (given.contains("system.n_particles")) sys.n_particles = c.system.n_particles;
   if (given.contains("system.volume_fraction")) sys.volume_fraction = c.system.volume_fraction;
   if (given.contains("system.box_length")) sys.box_length = c.system.box_length;
+  const config_detail::SpeciesTrio species = config_detail::check_species(c, sys.n_particles);
+  if (species.n_particles) sys.n_particles = species.n_particles;
   if (c.system.initial.empty()) {
-    resolve_system(sys, c.system);
+    resolve_system(sys, c.system, species.sigma3);
   } else {
     resolve_initial(sys, c.system);
   }
+  config_detail::resolve_species(c);
   if (protocol_of(c) == Protocol::Cooling) check_cooling(c);
   resolve_kicked(c.system.n_particles, c.forcing);
   check_replicas(c.run);

@@ -86,6 +86,26 @@ struct DsmcConfig {
   bool operator==(const DsmcConfig&) const = default;
 };
 
+// One [[species]] table of a mixture (docs/mixtures.md). Without any the gas is the paper's
+// one kind of sphere (sigma = m = 1, e = system.restitution). parse_config resolves every
+// species to a count (from its fraction of N), so the written file gives counts.
+struct SpeciesConfig {
+  std::string name;              // unique; names the species in every output
+  double diameter = 1;           // sigma_s
+  double mass = 1;               // m_s
+  int64_t count = 0;             // N_s; 0 = from fraction (all species give one kind)
+  std::optional<double> fraction;  // x_s = N_s / N (resolved into count)
+  bool operator==(const SpeciesConfig&) const = default;
+};
+
+// One [[restitution_pairs]] table: e_st of one unordered pair of species (symmetric); every
+// pair not listed collides with system.restitution.
+struct RestitutionPair {
+  std::vector<std::string> species;  // the two names (may be equal: e_ss)
+  std::optional<double> restitution;  // e_st (required)
+  bool operator==(const RestitutionPair&) const = default;
+};
+
 struct Config {
   SystemConfig system;
   ForcingConfig forcing;
@@ -94,6 +114,8 @@ struct Config {
   MeasureConfig measure;
   OutputConfig output;
   DsmcConfig dsmc;
+  std::vector<SpeciesConfig> species;             // [[species]]; empty = one kind of sphere
+  std::vector<RestitutionPair> restitution_pairs;  // [[restitution_pairs]]
   bool operator==(const Config&) const = default;
 };
 

@@ -26,6 +26,18 @@ nlohmann::json config_json(const Config& c) {
       std::visit([&](auto m) { t[std::string(k.name)] = json_value(s.*m); }, k.member);
     }
   });
+  // Arrays of tables: a JSON array of objects, present only when the config has elements.
+  config_schema::for_each_array_table([&](const auto& table) {
+    if ((c.*table.member).empty()) return;
+    nlohmann::json& a = j[std::string(table.name)] = nlohmann::json::array();
+    for (const auto& element : c.*table.member) {
+      nlohmann::json t = nlohmann::json::object();
+      for (const auto& k : table.keys) {
+        std::visit([&](auto m) { t[std::string(k.name)] = json_value(element.*m); }, k.member);
+      }
+      a.push_back(std::move(t));
+    }
+  });
   return j;
 }
 

@@ -38,6 +38,12 @@ std::string type_name(const toml::node& node) {
   return os.str();
 }
 
+// "[system]", or "[[species]]" for an element "species[2]".
+std::string display_table(const std::string& name) {
+  const size_t bracket = name.find('[');
+  return bracket == std::string::npos ? "[" + name + "]" : "[[" + name.substr(0, bracket) + "]]";
+}
+
 }  // namespace
 
 std::string describe_node(const toml::node& node) {
@@ -57,11 +63,22 @@ std::string describe_node(const toml::node& node) {
 }
 
 void check_top_level(const toml::table& root) {
-  const std::vector<std::string> tables = config_schema::table_names();
+  std::vector<std::string> tables = config_schema::table_names();
+  const std::vector<std::string> arrays = config_schema::array_table_names();
   for (const auto& [key, node] : root) {
-    bool known = false;
+    bool known = false, array = false;
     for (const std::string& t : tables) known = known || key.str() == t;
+    for (const std::string& t : arrays) array = array || key.str() == t;
+    if (array) {
+      if (!node.is_array_of_tables()) {
+        throw InputError(fmt::format("'{}' must be an array of tables [[{}]] (got {} {})",
+                                     quote_value(key.str()), quote_value(key.str()),
+                                     type_name(node), describe_node(node)));
+      }
+      continue;
+    }
     if (!known) {
+      for (const std::string& t : arrays) tables.push_back("[" + t + "]");
       throw InputError(fmt::format("unknown {} '{}' (allowed tables: {})",
                                    node.is_table() ? "table" : "top-level key",
                                    quote_value(key.str()), fmt::join(tables, ", ")));
@@ -76,13 +93,24 @@ void check_top_level(const toml::table& root) {
 TableReader::TableReader(const toml::table& root, std::string_view name,
                          std::span<const std::string_view> allowed_keys)
     : table_(root.get_as<toml::table>(name)), table_name_(name) {
+  check_keys(allowed_keys);
+}
+
+TableReader::TableReader(const toml::table* element, std::string name,
+                         std::span<const std::string_view> allowed_keys)
+    : table_(element), table_name_(std::move(name)) {
+  check_keys(allowed_keys);
+}
+
+void TableReader::check_keys(std::span<const std::string_view> allowed_keys) const {
   if (table_ == nullptr) return;
   for (const auto& [key, node] : *table_) {
     bool known = false;
     for (std::string_view k : allowed_keys) known = known || key.str() == k;
     if (!known) {
-      throw InputError(fmt::format("unknown key '{}.{}' (allowed keys in [{}]: {})", table_name_,
-                                   quote_value(key.str()), table_name_, join(allowed_keys)));
+      throw InputError(fmt::format("unknown key '{}.{}' (allowed keys in {}: {})", table_name_,
+                                   quote_value(key.str()), display_table(table_name_),
+                                   join(allowed_keys)));
     }
   }
 }
@@ -150,6 +178,23 @@ std::optional<std::vector<double>> TableReader::pair(std::string_view key,
       out.push_back(d->get());
     } else if (auto i = e.as_integer()) {
       out.push_back(static_cast<double>(i->get()));
+    } else {
+      type_error(key, *node, expect);
+    }
+  }
+  return out;
+}
+
+std::optional<std::vector<std::string>> TableReader::string_pair(std::string_view key,
+                                                                 std::string_view expect) const {
+  const toml::node* node = get(key);
+  if (node == nullptr) return std::nullopt;
+  const toml::array* a = node->as_array();
+  if (a == nullptr || a->size() != 2) type_error(key, *node, expect);
+  std::vector<std::string> out;
+  for (const toml::node& e : *a) {
+    if (auto v = e.as_string()) {
+      out.push_back(v->get());
     } else {
       type_error(key, *node, expect);
     }

@@ -23,6 +23,9 @@ class TableReader {
   // `root` is the whole document; a missing [name] table reads as empty.
   TableReader(const toml::table& root, std::string_view name,
               std::span<const std::string_view> allowed_keys);
+  // One element of an array of tables, named `name` ("species[0]") in every message.
+  TableReader(const toml::table* element, std::string name,
+              std::span<const std::string_view> allowed_keys);
 
   // "table.key", the name used in every message.
   std::string name(std::string_view key) const;
@@ -36,8 +39,12 @@ class TableReader {
   std::optional<std::string> string(std::string_view key, std::string_view expect) const;
   // An array of exactly two numbers.
   std::optional<std::vector<double>> pair(std::string_view key, std::string_view expect) const;
+  // An array of exactly two strings.
+  std::optional<std::vector<std::string>> string_pair(std::string_view key,
+                                                      std::string_view expect) const;
 
  private:
+  void check_keys(std::span<const std::string_view> allowed_keys) const;
   [[noreturn]] void type_error(std::string_view key, const toml::node& node,
                                std::string_view expect) const;
   const toml::node* get(std::string_view key) const;
@@ -46,7 +53,7 @@ class TableReader {
   std::string table_name_;
 };
 
-// Rejects top-level keys that are not one of the schema's tables.
+// Rejects top-level keys that are not one of the schema's tables or arrays of tables.
 void check_top_level(const toml::table& root);
 
 }  // namespace grangas::config_detail

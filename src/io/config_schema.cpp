@@ -45,6 +45,12 @@ std::string toml_text(const std::vector<double>& w) {
   return out + "]";
 }
 
+std::string toml_text(const std::vector<std::string>& w) {
+  std::string out = "[";
+  for (size_t i = 0; i < w.size(); ++i) out += (i ? ", " : "") + toml_text(w[i]);
+  return out + "]";
+}
+
 namespace {
 
 std::string default_text(const std::optional<double>& v) {
@@ -55,21 +61,30 @@ std::string default_text(const T& v) {
   return toml_text(v);
 }
 
+template <class S, class Keys>
+void append_keys(std::vector<KeyInfo>& out, std::string_view table, const Keys& keys, const S& s) {
+  for (const auto& k : keys) {
+    KeyInfo info{std::string(table), std::string(k.name), std::string(k.default_doc),
+                 std::string(k.expect), std::string(k.doc)};
+    if (info.default_text.empty()) {
+      info.default_text = std::visit([&](auto m) { return default_text(s.*m); }, k.member);
+    }
+    out.push_back(std::move(info));
+  }
+}
+
 }  // namespace
 
 std::vector<KeyInfo> key_infos() {
   std::vector<KeyInfo> out;
   const Config defaults;
-  for_each_table([&](const auto& table) {
-    const auto& s = defaults.*table.member;
-    for (const auto& k : table.keys) {
-      KeyInfo info{std::string(table.name), std::string(k.name), std::string(k.default_doc),
-                   std::string(k.expect), std::string(k.doc)};
-      if (info.default_text.empty()) {
-        info.default_text = std::visit([&](auto m) { return default_text(s.*m); }, k.member);
-      }
-      out.push_back(std::move(info));
-    }
+  for_each_table(
+      [&](const auto& table) { append_keys(out, table.name, table.keys, defaults.*table.member); });
+  // An array table's defaults are those of one element.
+  for_each_array_table([&](const auto& table) {
+    static const typename std::remove_cvref_t<decltype(defaults.*table.member)>::value_type
+        element{};
+    append_keys(out, table.name, table.keys, element);
   });
   return out;
 }
@@ -77,6 +92,12 @@ std::vector<KeyInfo> key_infos() {
 std::vector<std::string> table_names() {
   std::vector<std::string> out;
   for_each_table([&](const auto& table) { out.emplace_back(table.name); });
+  return out;
+}
+
+std::vector<std::string> array_table_names() {
+  std::vector<std::string> out;
+  for_each_array_table([&](const auto& table) { out.emplace_back(table.name); });
   return out;
 }
 

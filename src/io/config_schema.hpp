@@ -31,6 +31,13 @@ inline constexpr double kMinBoxLength = 3.0;
 // [1e-100, 1e100] the most extreme of them, F ~ 1e-150 (times 1 - e^2 and nu) and 1e150,
 // stay normal doubles (1e-308 to 1e308) by over 100 orders of magnitude; 1e-300 gave F = 0.
 inline constexpr double kMinTemperature = 1e-100, kMaxTemperature = 1e100;
+// Most [[species]] of a mixture: the engine keeps a particle's species in one byte and its
+// pair tables (K x K) in L1 (engine/species.hpp, kMaxSpecies; run/plan checks they agree).
+inline constexpr int64_t kMaxSpecies = 64;
+// Largest sigma_max / sigma_min: the engine's cells are sigma_max wide and a small sphere's
+// prediction scans 27 of them, ~27 nu (sigma_max/sigma_min)^3 partners (engine/species.hpp,
+// kMaxSizeRatio).
+inline constexpr double kMaxSizeRatio = 10.0;
 
 // A single-key range and the wording of its one-line error (`v` is the value read):
 //   kInterval "K = v is outside the allowed range [lo, hi]<note>"   ('(' / ')' when open)
@@ -91,7 +98,8 @@ constexpr Check with_max(Check c, double max, std::string_view max_note) {
 
 template <class S>
 using Member = std::variant<double S::*, std::optional<double> S::*, int64_t S::*, uint64_t S::*,
-                            int S::*, bool S::*, std::string S::*, std::vector<double> S::*>;
+                            int S::*, bool S::*, std::string S::*, std::vector<double> S::*,
+                            std::vector<std::string> S::*>;
 
 template <class S>
 struct Key {
@@ -108,6 +116,14 @@ template <class S>
 struct Table {
   std::string_view name;
   S Config::*member;
+  std::span<const Key<S>> keys;
+};
+
+// An array of tables ([[species]]): every element is read by the same keys.
+template <class S>
+struct ArrayTable {
+  std::string_view name;
+  std::vector<S> Config::*member;
   std::span<const Key<S>> keys;
 };
 
@@ -229,7 +245,35 @@ inline const Key<DsmcConfig> kDsmcKeys[] = {
   {"threads", &DsmcConfig::threads, "an integer in [1, 256]", closed(1, 256, " (integer)"),
    "worker threads"},
 };
+
+// A mixture (docs/mixtures.md). Names, counts against N, fractions summing to 1, the size
+// ratio and the pairs' names are coupled checks: io/config_species.cpp.
+inline const Key<SpeciesConfig> kSpeciesKeys[] = {
+  {"name", &SpeciesConfig::name, "a name of letters, digits, '_' or '-'", any(),
+   "unique name of the species", "required"},
+  {"diameter", &SpeciesConfig::diameter, "a number > 0", above(0), "sigma_s"},
+  {"mass", &SpeciesConfig::mass, "a number > 0", above(0), "m_s"},
+  {"count", &SpeciesConfig::count, "an integer >= 1", at_least(1), "N_s (or fraction)",
+   "from fraction"},
+  {"fraction", &SpeciesConfig::fraction, "a number in (0, 1]", left_open(0, 1),
+   "x_s = N_s / N (or count)"},
+};
+
+inline const Key<RestitutionPair> kRestitutionPairKeys[] = {
+  {"species", &RestitutionPair::species, "a pair [\"A\", \"B\"] of species names", any(),
+   "the two species", "required"},
+  {"restitution", &RestitutionPair::restitution, "a number in [0, 1]", closed(0, 1), "e_st",
+   "required"},
+};
 // clang-format on
+
+// Calls f(ArrayTable<S>) for every array of tables, in file order (after the tables).
+template <class F>
+void for_each_array_table(F&& f) {
+  f(ArrayTable<SpeciesConfig>{"species", &Config::species, kSpeciesKeys});
+  f(ArrayTable<RestitutionPair>{"restitution_pairs", &Config::restitution_pairs,
+                                kRestitutionPairKeys});
+}
 
 // Calls f(Table<S>) for every table, in file order.
 template <class F>
@@ -251,6 +295,7 @@ struct KeyInfo {
 };
 std::vector<KeyInfo> key_infos();
 std::vector<std::string> table_names();
+std::vector<std::string> array_table_names();  // [[species]], [[restitution_pairs]]
 
 // TOML text of a value: shortest round-trip doubles with ".0", quoted strings, [a, b] pairs.
 std::string toml_text(double v);
@@ -260,5 +305,6 @@ std::string toml_text(int v);
 std::string toml_text(bool v);
 std::string toml_text(const std::string& v);
 std::string toml_text(const std::vector<double>& v);
+std::string toml_text(const std::vector<std::string>& v);
 
 }  // namespace grangas::config_schema

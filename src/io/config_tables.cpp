@@ -117,6 +117,13 @@ bool read(const TableReader& t, const Key<S>& k, std::vector<double>& out) {
   return v.has_value();
 }
 
+template <class S>
+bool read(const TableReader& t, const Key<S>& k, std::vector<std::string>& out) {
+  const auto v = t.string_pair(k.name, k.expect);
+  if (v) out = *v;
+  return v.has_value();
+}
+
 }  // namespace
 
 GivenKeys read_tables(const toml::table& root, Config& out) {
@@ -132,6 +139,25 @@ GivenKeys read_tables(const toml::table& root, Config& out) {
             if (read(t, k, s.*member)) given.insert(t.name(k.name));
           },
           k.member);
+    }
+  });
+  // Arrays of tables: element i is "name[i]" in messages and in `given`.
+  config_schema::for_each_array_table([&](const auto& table) {
+    std::vector<std::string_view> names;
+    for (const auto& k : table.keys) names.push_back(k.name);
+    auto& list = out.*table.member;
+    const toml::array* a = root.get_as<toml::array>(table.name);
+    if (a == nullptr) return;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const TableReader t(a->get(i)->as_table(), fmt::format("{}[{}]", table.name, i), names);
+      auto& s = list.emplace_back();
+      for (const auto& k : table.keys) {
+        std::visit(
+            [&](auto member) {
+              if (read(t, k, s.*member)) given.insert(t.name(k.name));
+            },
+            k.member);
+      }
     }
   });
   return given;

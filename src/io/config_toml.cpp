@@ -45,6 +45,14 @@ std::string to_toml(const Config& c) {
       std::visit([&](auto m) { write_key(out, k.name, s.*m, k.doc); }, k.member);
     }
   });
+  config_schema::for_each_array_table([&](const auto& table) {
+    for (const auto& element : c.*table.member) {
+      out += fmt::format("\n[[{}]]\n", table.name);
+      for (const auto& k : table.keys) {
+        std::visit([&](auto m) { write_key(out, k.name, element.*m, k.doc); }, k.member);
+      }
+    }
+  });
   return out;
 }
 

@@ -136,6 +136,11 @@ void check_clock(const Config& c) {
 }  // namespace
 
 void check_config_numbers(const Config& c) {
+  if (!c.species.empty())
+    throw InputError(fmt::format(
+        "[[species]] ({} species): the configuration is read and checked, but the "
+        "event-driven run does not take a mixture yet",
+        c.species.size()));
   check_dilution(c);
   check_kick_interval(c);
   check_strength(c);

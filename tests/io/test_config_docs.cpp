@@ -30,6 +30,7 @@ std::map<std::string, std::string> documented_keys(const std::string& text) {
   while (std::getline(in, line)) {
     if (line.rfind("## ", 0) == 0) table.clear();
     if (line.rfind("## [", 0) == 0) table = line.substr(4, line.find(']') - 4);
+    if (line.rfind("## [[", 0) == 0) table = line.substr(5, line.find(']') - 5);  // arrays
     if (!table.empty() && line.rfind("| `", 0) == 0) {
       const std::string key = line.substr(3, line.find('`', 3) - 3);
       const size_t b = line.find('|', 1) + 1, e = line.find('|', b);
@@ -57,6 +58,7 @@ std::set<std::string> written_keys(const std::string& toml) {
   std::string line, table;
   while (std::getline(in, line)) {
     if (line.rfind('[', 0) == 0) table = line.substr(1, line.find(']') - 1);
+    if (line.rfind("[[", 0) == 0) table = line.substr(2, line.find(']') - 2);  // arrays
     const size_t eq = line.find('=');
     if (line.rfind('#', 0) != 0 && eq != std::string::npos) {
       keys.insert(table + "." + line.substr(0, line.find_first_of(" =")));
@@ -74,16 +76,30 @@ TEST(ConfigDocs, ListEveryDeclaredKeyWithItsDefaultAndNoOther) {
 TEST(ConfigDocs, TheWriterWritesEveryDeclaredKey) {
   std::set<std::string> declared;
   for (const auto& [key, def] : declared_keys()) declared.insert(key);
-  // strength is only written when given.
-  EXPECT_EQ(written_keys(to_toml(parse_config("", {"forcing.strength=1"}))), declared);
+  // strength is only written when given; the arrays of tables only when they have elements,
+  // and a species' fraction is resolved into its count.
+  const std::string mixture =
+      "[[species]]\nname = \"a\"\ncount = 10\n[[species]]\nname = \"b\"\ncount = 20\n"
+      "[[restitution_pairs]]\nspecies = [\"a\", \"b\"]\nrestitution = 0.7\n";
+  std::set<std::string> written = written_keys(to_toml(parse_config(mixture, {"forcing.strength=1"})));
+  written.insert("species.fraction");
+  EXPECT_EQ(written, declared);
 }
 
-TEST(ConfigDocs, ExampleParses) {
+TEST(ConfigDocs, ExamplesParse) {
   const std::string text = docs();
-  const size_t begin = text.find("```toml\n");
-  ASSERT_NE(begin, std::string::npos);
-  const size_t end = text.find("```", begin + 8);
-  const Config c = parse_config(text.substr(begin + 8, end - begin - 8));
+  size_t blocks = 0;
+  for (size_t begin = text.find("```toml\n"); begin != std::string::npos;
+       begin = text.find("```toml\n", begin + 8), ++blocks) {
+    const size_t end = text.find("```", begin + 8);
+    const std::string block = text.substr(begin + 8, end - begin - 8);
+    EXPECT_NO_THROW(parse_config(block)) << block;
+  }
+  EXPECT_GE(blocks, 2u);  // the mixture's and the final example's
+  const size_t example = text.find("```toml\n", text.find("## Example"));
+  ASSERT_NE(example, std::string::npos);
+  const size_t end = text.find("```", example + 8);
+  const Config c = parse_config(text.substr(example + 8, end - example - 8));
   EXPECT_DOUBLE_EQ(c.system.restitution, 0.8);
 }
 
