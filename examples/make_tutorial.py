@@ -23,7 +23,9 @@ import pandas as pd
 
 import grangas
 
-work = Path(tempfile.mkdtemp(prefix="grangas-tutorial-"))
+# The runs go to a temporary directory, removed by the last cell (or when the kernel stops).
+scratch = tempfile.TemporaryDirectory(prefix="grangas-tutorial-")
+work = Path(scratch.name)
 print("grangas", grangas.__version__, "- runs go to", work)"""),
     ("md", """## A configuration, checked as the CLI checks it
 Every key of `docs/config.md`; a bad value raises `grangas.InputError` with the CLI's message."""),
@@ -37,17 +39,19 @@ cfg"""),
     ("md", "## Run it (the run driver of `grangas run`; Ctrl-C / interrupt writes a checkpoint)"),
     ("code", """run = grangas.run(cfg, out=work / "e0.5")
 s = run.summary
-print(f"T = {s['temperature']['mean']:.4f} +- {s['temperature']['std']:.4f} (target 1)")
-print(f"a2 = {s['sonine']['a2']['mean']:.4f} +- {s['sonine']['a2']['std']:.4f}"
-      f"   theory (Eq. 12, corrected): {grangas.theory.a2_hs(0.5):.4f}")"""),
+print(f"T = {s['temperature']} (target 1)")  # mean ± standard error: grangas.Estimate
+print(f"a2 = {s['sonine']['a2']}   theory (Eq. 12, corrected): {grangas.theory.a2_hs(0.5):.4f}")
+print("spread over data sets (the paper's error bars): std =", s["sonine"]["a2"]["std"])"""),
     ("md", "## The speed distribution f(c) against Maxwell–Boltzmann"),
     ("code", """f = run.curve("distribution/f")
 c = np.linspace(0, 3.5, 200)
 fig, ax = plt.subplots(figsize=(5, 3.5))
 ax.errorbar(f.axis, f.mean, yerr=f.std, fmt="o", ms=3, label="grangas, e = 0.5")
 ax.plot(c, grangas.theory.f_mb(c), label="Maxwell-Boltzmann (Eq. 11)")
+ds = run.to_xarray()  # every quantity of results.h5 on one data_set dimension
+ds.sel(data_set=0).distribution_f.plot(ax=ax, lw=0.8, label="data set 0")
 ax.set_xlabel("c = v / sqrt(2T)"); ax.set_ylabel("f(c)"); ax.legend()
-run.to_xarray()"""),
+run.to_dataframe()[["time", "temperature", "thermo_pressure", "a2"]]"""),
     ("md", """## A small sweep over e
 Each point is one `grangas.run`; the table is a pandas DataFrame (for `grangas sweep`
 directories use `grangas.sweep_table(dir)`)."""),
@@ -56,8 +60,7 @@ for e in (0.2, 0.5, 0.8):
     r = grangas.run(cfg.replace(system={"restitution": e}), out=work / f"sweep-e{e}",
                     progress=False)
     a2 = r.summary["sonine"]["a2"]
-    rows.append({"e": e, "a2": a2["mean"], "a2_std": a2["std"],
-                 "a2_theory": grangas.theory.a2_hs(e)})
+    rows.append({"e": e, "a2": a2.mean, "a2_std": a2.std, "a2_theory": grangas.theory.a2_hs(e)})
 table = pd.DataFrame(rows)
 ee = np.linspace(0, 1, 101)
 fig, ax = plt.subplots(figsize=(5, 3.5))
@@ -75,6 +78,9 @@ eng.advance_to(20 * eng.plan["collision_time"])
 snap = eng.snapshot()
 print("momentum", eng.momentum(), "collisions", eng.stats["collisions"])
 grangas.measure.sonine(snap.velocities, order=3)"""),
+    ("md", "## Clean up: the runs' temporary directory"),
+    ("code", """scratch.cleanup()
+print("removed", work, "-", not work.exists())"""),
 ]
 
 

@@ -15,6 +15,7 @@ PKGS=(
   pybind11-dev python3-pybind11 python3-dev python3-tqdm python3-pandas python3-xarray
   python3-gsd python3-ase python3-pytest python3-nbclient python3-nbformat python3-ipykernel
   python3-h5netcdf  # xarray's default engine for results.h5 (tests/python/test_xarray.py)
+  python3-ipywidgets  # the run's progress bar as a widget in Jupyter (tests/python/test_notebook.py)
   chromium  # headless browser of tests/figures/test_report_chromium.py (report.html renders)
   python3-sphinx doxygen  # the API reference, built with warnings as errors (ctest docs.api)
 )
