@@ -17,7 +17,7 @@ set(GRANGAS_PUBLIC_HEADERS
   core/byte_codec.hpp core/errors.hpp core/exit_codes.hpp core/random.hpp core/snapshot.hpp
   core/vec3.hpp core/worker_pool.hpp core/ziggurat.hpp
   theory/enskog.hpp theory/report.hpp theory/sonine_a3.hpp theory/sonine_polynomials.hpp
-  theory/sonine_theory.hpp theory/hcs.hpp
+  theory/sonine_theory.hpp theory/hcs.hpp theory/mixture.hpp
   forcing/white_noise.hpp
   engine/engine.hpp engine/batch_copy.hpp engine/cell_grid.hpp engine/event_tree.hpp
   engine/huge_alloc.hpp engine/near_list.hpp engine/species.hpp
@@ -29,7 +29,7 @@ set(GRANGAS_PUBLIC_HEADERS
   measure/velocity_correlation.hpp measure/cooling_observables.hpp
   run/run.hpp run/analyze.hpp run/equilibrate.hpp run/plan.hpp run/pool.hpp
   run/replica_state.hpp run/thermo.hpp
-  dsmc/collide.hpp dsmc/noise.hpp dsmc/plan.hpp dsmc/run_dsmc.hpp dsmc/simulate.hpp
+  dsmc/collide.hpp dsmc/mixture.hpp dsmc/noise.hpp dsmc/plan.hpp dsmc/run_dsmc.hpp dsmc/simulate.hpp
   dsmc/solver.hpp
   io/config.hpp
   grangas/grangas.hpp
@@ -52,6 +52,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/grangasConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/grangasConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/grangasConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/GrangasFFTW.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/GrangasHDF5.cmake
         DESTINATION ${GRANGAS_CMAKE_DIR})
 
 # The C++ API reference documents exactly these headers: Doxygen's configuration is generated

@@ -37,6 +37,7 @@ ls figs | grep -q . || { echo "no figures written"; exit 1; }
 # directory is outside both trees, and grangas and its compiled core must come from the prefix.
 if [ -n "$PY" ]; then
   test -f "$PREFIX/$PYDIR/grangas/__init__.py"
+  test -f "$PREFIX/$PYDIR/grangas/py.typed"   # PEP 561: the package's type hints are used
   ls "$PREFIX/$PYDIR"/grangas/_grangas*.so > /dev/null
   env -u PYTHONHOME "${PYENV[@]}" PYTHONPATH="$PREFIX/$PYDIR" PYTHONNOUSERSITE=1 PYTHONDONTWRITEBYTECODE=1 \
     PREFIX="$PREFIX" GRANGAS="$PREFIX/bin/grangas" "$PY" - > python.log 2>&1 <<'PYEOF' || {
@@ -79,12 +80,25 @@ for h in $(cd "$PREFIX/include" && find . -name '*.hpp'); do
     test -f "$PREFIX/include/$inc" || { echo "$h includes $inc, which is not installed"; exit 1; }
   done
 done
+# docs/cpp_api.md's table of libraries is exactly what lib/ holds.
+DOCS=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/docs/cpp_api.md
+installed=$(cd "$PREFIX" && find lib -name '*.a' -o -name '*.so' | grep -v dist-packages | sort)
+documented=$(sed -n 's/^| `\(lib\/[^`]*\.\(a\|so\)\)` |.*/\1/p' "$DOCS" | sort)
+[ "$installed" = "$documented" ] || {
+  echo "docs/cpp_api.md lists"; echo "$documented"; echo "but lib/ holds"; echo "$installed"; exit 1; }
 # Relocatable: the consumer is built against the prefix moved elsewhere after installing.
 mv "$PREFIX" "$WORK/moved" && PREFIX=$WORK/moved
 SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/consumer
+# A CXX-only project (the consumer's default): find_package(grangas) needs no C compiler.
 cmake -S "$SRC" -B consumer -DCMAKE_PREFIX_PATH="$PREFIX" -DCMAKE_BUILD_TYPE=Release \
   > consumer.log 2>&1 && cmake --build consumer >> consumer.log 2>&1 || { cat consumer.log; exit 1; }
+if grep -q '^CMAKE_C_COMPILER:' consumer/CMakeCache.txt; then
+  echo "the consumer enabled C: it must be a CXX-only project"; exit 1
+fi
 ./consumer/consumer
+# With C enabled the package takes HDF5 from FindHDF5 instead: configuring must succeed too.
+cmake -S "$SRC" -B consumer-c -DCONSUMER_LANGUAGES="C;CXX" -DCMAKE_PREFIX_PATH="$PREFIX" \
+  > consumer-c.log 2>&1 || { cat consumer-c.log; exit 1; }
 if [ -n "$PY" ]; then   # the Python run above wrote snapshots: analyze them from C++ too
   ./consumer/consumer pyrun cpp-analysis
   cmp cpp-analysis/summary.json pyrun-analysis/summary.json   # same call, same bytes
