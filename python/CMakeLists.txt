@@ -15,7 +15,10 @@ pybind11_add_module(_grangas
   ${PROJECT_SOURCE_DIR}/src/python/engine.cpp
   ${PROJECT_SOURCE_DIR}/src/python/theory.cpp
   ${PROJECT_SOURCE_DIR}/src/python/measure.cpp
-  ${PROJECT_SOURCE_DIR}/src/python/sweep.cpp)
+  ${PROJECT_SOURCE_DIR}/src/python/sweep.cpp
+  ${PROJECT_SOURCE_DIR}/src/python/interrupt.cpp
+  ${PROJECT_SOURCE_DIR}/src/python/simulation.cpp
+  ${PROJECT_SOURCE_DIR}/src/python/simulation_io.cpp)
 target_include_directories(_grangas PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(_grangas PRIVATE grangas_sweep grangas_run grangas_io grangas_measure grangas_theory
                                        grangas_engine fmt::fmt)

@@ -7,6 +7,8 @@
     run.curve("distribution/f").mean, run.to_xarray(), run.to_dataframe()
     grangas.analyze("e03", speed_bin=0.05)     # `grangas analyze`, needs output.snapshots
     grangas.theory.a2_hs(0.3)
+    sim = grangas.Simulation(cfg); sim.operations += [log := grangas.Logger(grangas.DataSets())]
+    sim.equilibrate(); sim.run(data_sets=10); log.to_dataframe()   # step by step
 
 The compiled core is grangas._grangas (pybind11, src/python); this package is the layer over it.
 """
@@ -22,12 +24,16 @@ from .config import Config  # noqa: E402
 from .estimate import Estimate  # noqa: E402
 from .engine import Engine, initial_state  # noqa: E402
 from .runs import Run, analyze, load, resume, run  # noqa: E402
-from .sweep import sweep_table  # noqa: E402
+from .sweep import sweep, sweep_table  # noqa: E402
+from .operations import (GSD, H5MD, LAMMPS, XYZ, Analyzer, DataSets, Logger,  # noqa: E402
+                         Operation, Periodic, Sampler)
+from .simulation import Simulation, State  # noqa: E402
 from . import measure, theory  # noqa: E402
 
 __all__ = ["Config", "Engine", "Estimate", "Run", "InputError", "CollapseError", "analyze",
-           "initial_state", "load", "measure", "resume", "run", "sweep_table", "theory",
-           "__version__", "build_info"]
+           "initial_state", "load", "measure", "resume", "run", "sweep", "sweep_table", "theory",
+           "__version__", "build_info", "Simulation", "State", "Operation", "Periodic",
+           "DataSets", "Logger", "Analyzer", "Sampler", "H5MD", "GSD", "XYZ", "LAMMPS"]
 
 
 def __dir__():

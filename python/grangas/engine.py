@@ -53,6 +53,11 @@ def initial_state(config: "Config | dict | None" = None) -> tuple:
                                        cfg["run.seed"]))
 
 
+def _restore(config_toml, state, pending=None):
+    """Engine.__reduce__'s constructor (pickle, copy.deepcopy)."""
+    return Engine.from_state(Config.from_toml(config_toml), state, pending)
+
+
 def _number(x, name):
     """x as a float that is finite and >= 0, else InputError naming `name`."""
     try:
@@ -152,6 +157,33 @@ class Engine:
         # Every state is checked as system.initial is (finite, no overlaps, O(N)) in the core.
         self._e = core.Engine(self.config.to_toml(), positions, velocities, _number(
             start_time, "start_time"), int(kick_step))
+        self._pending = None  # the target of an advance_to that Ctrl-C interrupted
+
+    @classmethod
+    def _wrap(cls, config, core_engine, pending=None):
+        """An Engine around a core engine whose parameters are those of `config`."""
+        e = cls.__new__(cls)
+        e.config, e.plan, e._e, e._pending = config, config.plan(), core_engine, pending
+        return e
+
+    def save_state(self):
+        """The engine's whole state as bytes (``engine/engine_state.cpp``: particles with their
+        own times, pending events, calendar, kick step, counters), synchronised or not.
+
+        ``Engine.from_state(engine.config, state)`` continues from it bit for bit; ``pickle``
+        and ``copy.deepcopy`` go through it."""
+        return self._e.save_state()
+
+    @classmethod
+    def from_state(cls, config, state, pending=None):
+        """The Engine that :meth:`save_state` wrote, with the parameters of `config` (F comes
+        from the state). Raises InputError if `state` is not such a state."""
+        cfg = config if isinstance(config, Config) else Config(config)
+        return cls._wrap(cfg, core.Engine(cfg.to_toml(), bytes(state)), pending)
+
+    def __reduce__(self):
+        # pickle and copy.deepcopy through the saved state: the copy continues bit for bit.
+        return (_restore, (self.config.to_toml(), self.save_state(), self._pending))
 
     @classmethod
     def from_config(cls, config: "Config | dict | None" = None, positions: "np.ndarray | None" = None,
@@ -182,13 +214,32 @@ class Engine:
         ------
         grangas.InputError
             Unless t is finite, not before ``time`` and within what the engine's
-            double-precision clock resolves (2^52 1e-4 / N mean collision times).
+            double-precision clock resolves (2^52 1e-4 / N mean collision times); or t is
+            before the target of an interrupted call.
         grangas.CollapseError
             For an inelastic collapse the guard could not stop.
+        KeyboardInterrupt
+            Ctrl-C (SIGINT) stops the call within about 10 ms plus 2^14 events: the event loop
+            asks for signals at a cadence counted in events, so the state is exactly the one an
+            uninterrupted call passes through (not synchronised: ``time`` is that of the last
+            event). The next ``advance_to(t2)`` first completes the interrupted call (t2 must
+            not be before its target) and is then bit for bit what an uninterrupted call gives.
         """
         t = float(t)
+        if self._pending is not None:
+            if not t >= self._pending:
+                raise InputError(f"Engine.advance_to(t = {t!r}): an interrupted "
+                                 f"advance_to({self._pending!r}) must reach its target first")
+            self._e.advance_to(self._pending)
+            self._pending, done = None, t == self._pending
+            if done:
+                return self  # a second call to the same t would re-sort for nothing
         core.check_advance_to(self.time, t, self.plan["collision_time"], len(self))
-        self._e.advance_to(t)
+        try:
+            self._e.advance_to(t)
+        except KeyboardInterrupt:
+            self._pending = t
+            raise
         return self
 
     @property

@@ -79,31 +79,46 @@ def universe(path, **kwargs) -> "MDAnalysis.Universe":
     return u
 
 
+def gsd_frame(step: int, s: Snapshot, particles: "tuple | None" = None) -> "gsd.hoomd.Frame":
+    """One GSD frame of Snapshot `s` in HOOMD's schema: the box centred on the origin, float32
+    positions and velocities, the time as log "grangas/time", and `particles` = (types, typeid,
+    diameter, mass) in id order (:func:`species`; default one type "A", diameter and mass 1)."""
+    import gsd.hoomd
+    n = len(s.positions)
+    types, typeid, diameter, mass = particles or (["A"], np.zeros(n, dtype=np.uint32),
+                                                  np.ones(n), np.ones(n))
+    fr = (getattr(gsd.hoomd, "Frame", None) or gsd.hoomd.Snapshot)()
+    fr.configuration.step = step
+    fr.configuration.box = [s.box_length] * 3 + [0, 0, 0]
+    fr.particles.N = n
+    fr.particles.types = list(types)
+    fr.particles.typeid = np.asarray(typeid, dtype=np.uint32)
+    fr.particles.position = (s.positions - 0.5 * s.box_length).astype(np.float32)
+    fr.particles.velocity = s.velocities.astype(np.float32)
+    fr.particles.diameter = np.asarray(diameter, dtype=np.float32)
+    fr.particles.mass = np.asarray(mass, dtype=np.float32)
+    fr.log["grangas/time"] = np.array([s.time])
+    return fr
+
+
+def gsd_open(path: "str | os.PathLike", append: bool = False) -> "gsd.hoomd.HOOMDTrajectory":
+    """A GSD trajectory open for writing (gsd 2 and 3 spell the modes differently)."""
+    import gsd.hoomd
+    new = hasattr(gsd.hoomd, "Frame")
+    mode = ("a" if new else "ab") if append else ("w" if new else "wb")
+    return gsd.hoomd.open(str(path), mode)
+
+
 def write_gsd(h5_path, gsd_path) -> "str | os.PathLike":
     """Every frame of trajectory.h5 into a GSD file in HOOMD's schema: particles/types (the
     species names; "A" for the one-species gas), typeid, diameter and mass (1 and 1 without
     species); the simulation time of a frame is its log entry "grangas/time"."""
-    import gsd.hoomd
-    frame_type = getattr(gsd.hoomd, "Frame", None) or gsd.hoomd.Snapshot
     with h5py.File(h5_path, "r") as f:
         frames = list(_frames(f))
-        types, typeid, diameter, mass = species(f)
-    mode = "w" if hasattr(gsd.hoomd, "Frame") else "wb"
-    with gsd.hoomd.open(str(gsd_path), mode) as out:
+        particles = species(f)
+    with gsd_open(gsd_path) as out:
         for step, s in frames:
-            fr = frame_type()
-            fr.configuration.step = step
-            fr.configuration.box = [s.box_length] * 3 + [0, 0, 0]
-            n = len(s.positions)
-            fr.particles.N = n
-            fr.particles.types = list(types)
-            fr.particles.typeid = typeid
-            fr.particles.position = (s.positions - 0.5 * s.box_length).astype(np.float32)
-            fr.particles.velocity = s.velocities.astype(np.float32)
-            fr.particles.diameter = np.asarray(diameter, dtype=np.float32)
-            fr.particles.mass = np.asarray(mass, dtype=np.float32)
-            fr.log["grangas/time"] = np.array([s.time])
-            out.append(fr)
+            out.append(gsd_frame(step, s, particles))
     return gsd_path
 
 

@@ -15,6 +15,7 @@
 #include "io/config.hpp"
 #include "io/particle_check.hpp"
 #include "python/bindings.hpp"
+#include "python/interrupt.hpp"
 #include "run/plan.hpp"
 #include "run/plan_checks.hpp"
 
@@ -45,6 +46,20 @@ Engine make_engine(const std::string& toml_text, const Array& pos, const Array& 
   return Engine(engine_params(plan, c), p, v, start_time, kick_step);
 }
 
+// The engine of save_state()'s bytes, parameters from the config (F and the near-pair list
+// parameters come from the state); bytes that are no engine state are bad input.
+Engine engine_from_state(const std::string& toml_text, const py::bytes& state) {
+  const Config c = parse_config(toml_text);
+  const std::string bytes = state;
+  try {
+    return Engine(engine_params(make_plan(c), c), bytes);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string("Engine: the saved state does not decode (") + e.what() + ")");
+  }
+}
+
+}  // namespace
+
 py::dict stats_dict(const EngineStats& s) {
   return make_dict({{"collisions", py::cast(s.collisions)},
                     {"guarded_collisions", py::cast(s.guarded_collisions)},
@@ -58,6 +73,8 @@ py::dict stats_dict(const EngineStats& s) {
                     {"virial", py::cast(s.virial)},
                     {"ke_integral", py::cast(s.ke_integral)}});
 }
+
+namespace {
 
 // positions, velocities in id order, ids, time
 py::tuple snapshot_tuple(const Engine& e) {
@@ -94,6 +111,8 @@ py::dict plan_dict(const RunPlan& p) {
 }  // namespace
 
 void bind_engine(py::module_& m) {
+  py::class_<EngineStats>(m, "EngineStats", "cumulative counters of an Engine at one moment")
+      .def("to_dict", &stats_dict);
   py::class_<Engine>(m, "Engine")
       .def(py::init(&make_engine), py::arg("toml_text"), py::arg("positions"),
            py::arg("velocities"), py::arg("start_time") = 0.0, py::arg("kick_step") = 0)
@@ -105,10 +124,21 @@ void bind_engine(py::module_& m) {
             if (!std::isfinite(t))
               throw InputError("Engine.advance_to(t = " + std::to_string(t) +
                                "): t must be a finite time >= the engine's time");
-            e.advance_to(t);
+            // GIL released; Ctrl-C stops it within ~10 ms (python/interrupt.hpp), leaving the
+            // engine interrupted: the next call must ask for the same t.
+            advance_interruptible(e, t);
           },
-          py::arg("t"), py::call_guard<py::gil_scoped_release>(),
-          "process every event before t, then bring all particles to time t")
+          py::arg("t"), "process every event before t, then bring all particles to time t")
+      .def(py::init(&engine_from_state), py::arg("toml_text"), py::arg("state"),
+           "the engine that save_state() wrote, with the parameters of this config")
+      .def(
+          "save_state", [](const Engine& e) { return py::bytes(e.save_state()); },
+          "the whole state (engine/engine_state.cpp), synchronised or not")
+      .def(
+          "counters", [](const Engine& e) { return e.stats(); },
+          "the cumulative counters (EngineStats), to take differences from")
+      .def("restore_counters", &Engine::restore_stats, py::arg("counters"),
+           "put back the counters of an engine this one replaces (a new state, same run)")
       .def_property_readonly("time", &Engine::time)
       .def_property_readonly("size", &Engine::size)
       .def_property_readonly("box_length", &Engine::box_length)

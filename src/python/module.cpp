@@ -80,4 +80,5 @@ PYBIND11_MODULE(_grangas, m) {
   gp::bind_theory(m);
   gp::bind_measure(m);
   gp::bind_sweep(m);
+  gp::bind_simulation(m);
 }

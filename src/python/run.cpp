@@ -46,8 +46,8 @@ struct Shared {
   std::exception_ptr error;
 };
 
-// Runs `body` (returns an exit code) on a worker thread and services progress and Ctrl-C from
-// this thread. Returns (exit code, interrupted by Ctrl-C).
+}  // namespace
+
 py::tuple drive(const std::function<int(RunOptions&)>& body, RunOptions options,
                 const py::object& callback) {
   Shared sh;
@@ -112,6 +112,8 @@ py::tuple drive(const std::function<int(RunOptions&)>& body, RunOptions options,
   if (callback_error) throw std::move(*callback_error);
   return py::make_tuple(sh.rc, interrupted);
 }
+
+namespace {
 
 RunOptions quiet_options(const std::string& out, int threads) {
   RunOptions o;
