@@ -105,7 +105,8 @@ def gsd_open(path: "str | os.PathLike", append: bool = False) -> "gsd.hoomd.HOOM
     """A GSD trajectory open for writing (gsd 2 and 3 spell the modes differently)."""
     import gsd.hoomd
     new = hasattr(gsd.hoomd, "Frame")
-    mode = ("a" if new else "ab") if append else ("w" if new else "wb")
+    # gsd 2's HOOMDTrajectory refuses "ab": append through read-write on an existing file.
+    mode = ("r+" if new else "rb+") if append else ("w" if new else "wb")
     return gsd.hoomd.open(str(path), mode)
 
 

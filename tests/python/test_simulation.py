@@ -199,8 +199,8 @@ def test_set_snapshot_checks_the_state():
 def test_writers_continue_over_runs(tmp_path):
     sim = grangas.Simulation(TINY)
     xyz, dump = grangas.XYZ(tmp_path / "t.xyz", 1.0), grangas.LAMMPS(tmp_path / "t.dump", 1.0)
-    h5 = grangas.H5MD(tmp_path / "t.h5", 1.0)
-    sim.operations += [xyz, dump, h5]
+    h5, gsd_ = grangas.H5MD(tmp_path / "t.h5", 1.0), grangas.GSD(tmp_path / "t.gsd", 1.0)
+    sim.operations += [xyz, dump, h5, gsd_]
     sim.run(time=2.0)
     assert (tmp_path / "t.xyz").exists() and not (tmp_path / "t.xyz.part").exists()
     sim.run(time=1.0)
@@ -210,3 +210,18 @@ def test_writers_continue_over_runs(tmp_path):
     with h5py.File(tmp_path / "t.h5") as f:
         assert f["particles/all/position/value"].shape == (3, n, 3)
         assert list(f["particles/all/position/step"][()]) == [0, 1, 2]
+    import gsd.hoomd
+    with gsd.hoomd.open(str(tmp_path / "t.gsd"), "rb") as g:
+        assert [fr.configuration.step for fr in g] == [0, 1, 2]
+        assert g[2].log["grangas/time"][0] == sim.time
+
+
+def test_the_docs_snippet_runs(tmp_path, monkeypatch):
+    # docs/python.md's Simulation example as written (with conftest's tiny system on top).
+    from test_readme import blocks, run_snippet
+    monkeypatch.chdir(tmp_path)
+    shown = dict(run_snippet(blocks("docs/python.md", "## Simulations step by step")[0]))
+    df = shown["log.to_dataframe()"]
+    assert len(df) >= 3 and {"temperature", "pressure", "collision_frequency"} <= set(df.columns)
+    assert "mean" in shown['smp.summary()["sonine"]["a2"]']
+    assert (tmp_path / "traj.gsd").exists() and (tmp_path / "sim.ckpt").exists()
