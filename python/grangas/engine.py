@@ -53,7 +53,7 @@ def initial_state(config: "Config | dict | None" = None) -> tuple:
                                        cfg["run.seed"]))
 
 
-def _restore(config_toml, state, pending=None):
+def _restore(config_toml: str, state: bytes, pending: "float | None" = None) -> "Engine":
     """Engine.__reduce__'s constructor (pickle, copy.deepcopy)."""
     return Engine.from_state(Config.from_toml(config_toml), state, pending)
 
@@ -160,13 +160,14 @@ class Engine:
         self._pending = None  # the target of an advance_to that Ctrl-C interrupted
 
     @classmethod
-    def _wrap(cls, config, core_engine, pending=None):
+    def _wrap(cls, config: Config, core_engine: "core.Engine",
+              pending: "float | None" = None) -> "Engine":
         """An Engine around a core engine whose parameters are those of `config`."""
         e = cls.__new__(cls)
         e.config, e.plan, e._e, e._pending = config, config.plan(), core_engine, pending
         return e
 
-    def save_state(self):
+    def save_state(self) -> bytes:
         """The engine's whole state as bytes (``engine/engine_state.cpp``: particles with their
         own times, pending events, calendar, kick step, counters), synchronised or not.
 
@@ -175,13 +176,14 @@ class Engine:
         return self._e.save_state()
 
     @classmethod
-    def from_state(cls, config, state, pending=None):
+    def from_state(cls, config: "Config | dict", state: bytes,
+                   pending: "float | None" = None) -> "Engine":
         """The Engine that :meth:`save_state` wrote, with the parameters of `config` (F comes
         from the state). Raises InputError if `state` is not such a state."""
         cfg = config if isinstance(config, Config) else Config(config)
         return cls._wrap(cfg, core.Engine(cfg.to_toml(), bytes(state)), pending)
 
-    def __reduce__(self):
+    def __reduce__(self) -> tuple:
         # pickle and copy.deepcopy through the saved state: the copy continues bit for bit.
         return (_restore, (self.config.to_toml(), self.save_state(), self._pending))
 

@@ -34,13 +34,13 @@ class Periodic:
         The offset in tau (default 0).
     """
 
-    def __init__(self, period, phase=0.0):
+    def __init__(self, period: float, phase: float = 0.0) -> None:
         self.period, self.phase = float(period), float(phase)
         if not (math.isfinite(self.period) and self.period > 0 and math.isfinite(self.phase)):
             raise InputError(f"Periodic(period = {period!r}, phase = {phase!r}): the period "
                              f"must be a finite number of collision times > 0")
 
-    def next_time(self, sim, after):
+    def next_time(self, sim: "Simulation", after: float) -> float:
         """The first time of this trigger strictly after `after` (engine time units)."""
         tau = sim.tau
         j = math.floor((after / tau - self.phase) / self.period)
@@ -50,7 +50,7 @@ class Periodic:
             j += 1
         return (self.phase + j * self.period) * tau
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.Periodic(period={self.period!r}, phase={self.phase!r})"
 
 
@@ -61,15 +61,15 @@ class DataSets:
     ``Simulation.equilibrate()`` (or the Simulation's start) and dt is
     ``run.data_set_interval``: the times at which ``grangas run`` measures."""
 
-    def next_time(self, sim, after):
+    def next_time(self, sim: "Simulation", after: float) -> float:
         """The first data-set time strictly after `after` (engine time units)."""
         return sim._data_set_after(after)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return "grangas.DataSets()"
 
 
-def as_trigger(trigger):
+def as_trigger(trigger: "Periodic | DataSets | float") -> "Periodic | DataSets":
     """A trigger as given, or Periodic(trigger) for a number of collision times."""
     if hasattr(trigger, "next_time"):
         return trigger
@@ -84,17 +84,17 @@ class Operation:
     of every ``Simulation.run()``.
     """
 
-    def __init__(self, trigger):
+    def __init__(self, trigger: "Periodic | DataSets | float") -> None:
         self.trigger = as_trigger(trigger)
 
-    def begin(self, sim):
+    def begin(self, sim: "Simulation") -> None:
         """The measurement (re)starts now."""
 
-    def act(self, sim):  # pragma: no cover - abstract
+    def act(self, sim: "Simulation") -> None:  # pragma: no cover - abstract
         """Acts on the Simulation's state at one of the trigger's times."""
         raise NotImplementedError
 
-    def end_run(self, sim):
+    def end_run(self, sim: "Simulation") -> None:
         """A ``Simulation.run()`` ends (or is interrupted)."""
 
 
@@ -117,15 +117,15 @@ class Logger(Operation):
         When to log; a number is ``Periodic(number)`` (mean collision times).
     """
 
-    def __init__(self, trigger=1.0):
+    def __init__(self, trigger: "Periodic | DataSets | float" = 1.0) -> None:
         super().__init__(trigger)
         self.rows = []
         self._mark = None
 
-    def begin(self, sim):
+    def begin(self, sim: "Simulation") -> None:
         self._mark = (sim._engine._e.counters(), sim.time)
 
-    def act(self, sim):
+    def act(self, sim: "Simulation") -> None:
         counters, t0 = self._mark
         row = core.thermo_since(counters, t0, sim._engine._e)
         row["collisions"] = sim._engine.stats["collisions"]
@@ -133,19 +133,20 @@ class Logger(Operation):
         self.rows.append(row)
         self._mark = (sim._engine._e.counters(), sim.time)
 
-    def __len__(self):
+    def __len__(self) -> int:
+        """The number of rows logged."""
         return len(self.rows)
 
-    def __getitem__(self, name):
+    def __getitem__(self, name: str) -> np.ndarray:
         """One column as a numpy array: ``logger["temperature"]``."""
         return np.array([r[name] for r in self.rows])
 
-    def to_dataframe(self):
+    def to_dataframe(self) -> "pandas.DataFrame":
         """The table as a pandas DataFrame, one row per logged interval."""
         import pandas as pd
         return pd.DataFrame(self.rows)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.Logger({self.trigger!r}, rows={len(self.rows)})"
 
 
@@ -161,16 +162,17 @@ class Analyzer(Operation):
         When to call it.
     """
 
-    def __init__(self, function, trigger=1.0):
+    def __init__(self, function: "Callable[[State], Any]",
+                 trigger: "Periodic | DataSets | float" = 1.0) -> None:
         super().__init__(trigger)
         self.function = function
         self.results, self.times = [], []
 
-    def act(self, sim):
+    def act(self, sim: "Simulation") -> None:
         self.results.append(self.function(sim.state))
         self.times.append(sim.time)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.Analyzer({self.function!r}, {self.trigger!r})"
 
 
@@ -189,26 +191,27 @@ class Sampler(Operation):
         [measure] settings over the Simulation's (``{"speed_bin": 0.05}``).
     """
 
-    def __init__(self, trigger=None, measure=None):
+    def __init__(self, trigger: "Periodic | DataSets | float | None" = None,
+                 measure: "dict | None" = None) -> None:
         super().__init__(DataSets() if trigger is None else trigger)
         self.measure = dict(measure or {})
         self._sampler, self._toml = None, None
 
-    def begin(self, sim):
+    def begin(self, sim: "Simulation") -> None:
         if self._sampler is None:
             cfg = sim.config.replace(measure=self.measure)
             self._toml = cfg.to_toml()
             self._sampler = core.Sampler(self._toml, sim.box_length)
 
-    def act(self, sim):
+    def act(self, sim: "Simulation") -> None:
         self._sampler.add(sim._engine._e)
 
     @property
-    def data_sets(self):
+    def data_sets(self) -> int:
         """The number of data sets taken."""
         return 0 if self._sampler is None else self._sampler.data_sets
 
-    def summary(self):
+    def summary(self) -> dict:
         """The measurement part of summary.json (means and standard deviations over the data
         sets: temperature, sonine, tail, correlation, ...) as a dict."""
         import json
@@ -216,7 +219,7 @@ class Sampler(Operation):
             raise InputError("Sampler.summary(): the sampler is not attached to a Simulation")
         return json.loads(self._sampler.summary_json())
 
-    def save(self, path):
+    def save(self, path: "str | os.PathLike") -> "str | os.PathLike":
         """Writes the curves and per-set values as ``results.h5`` (format of docs/measurements
         .md) to `path`, atomically."""
         if self._sampler is None:
@@ -224,7 +227,7 @@ class Sampler(Operation):
         self._sampler.write_results(os.fspath(path), self._toml)
         return path
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.Sampler({self.trigger!r}, data_sets={self.data_sets})"
 
 
@@ -233,29 +236,30 @@ class _TrajectoryWriter(Operation):
 
     format = None
 
-    def __init__(self, path, trigger=None):
+    def __init__(self, path: "str | os.PathLike",
+                 trigger: "Periodic | DataSets | float | None" = None) -> None:
         super().__init__(DataSets() if trigger is None else trigger)
         self.path = os.fspath(path)
         self._w = None
 
-    def begin(self, sim):
+    def begin(self, sim: "Simulation") -> None:
         if self._w is None:
             self._w = core.TrajectoryWriter(self.path, self.format, sim.box_length,
                                             sim.n_particles, sim.config.to_toml())
 
-    def act(self, sim):
+    def act(self, sim: "Simulation") -> None:
         self._w.append(sim._engine._e, self._w.frames)
 
-    def end_run(self, sim):
+    def end_run(self, sim: "Simulation") -> None:
         if self._w is not None:
             self._w.close()
 
     @property
-    def frames(self):
+    def frames(self) -> int:
         """The number of frames written."""
         return 0 if self._w is None else self._w.frames
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.{type(self).__name__}({self.path!r}, {self.trigger!r})"
 
 
@@ -302,13 +306,14 @@ class GSD(Operation):
         When to write a frame (default: the run's data-set times).
     """
 
-    def __init__(self, path, trigger=None):
+    def __init__(self, path: "str | os.PathLike",
+                 trigger: "Periodic | DataSets | float | None" = None) -> None:
         super().__init__(DataSets() if trigger is None else trigger)
         self.path = os.fspath(path)
         self.frames = 0
         self._f = None
 
-    def act(self, sim):
+    def act(self, sim: "Simulation") -> None:
         from .trajectory import gsd_frame, gsd_open
         part = self.path + ".part"
         if self._f is None:
@@ -318,11 +323,15 @@ class GSD(Operation):
         self._f.append(gsd_frame(self.frames, sim.state.get_snapshot()))
         self.frames += 1
 
-    def end_run(self, sim):
+    def end_run(self, sim: "Simulation") -> None:
         if self._f is not None:
             self._f.close()
             self._f = None
             core.publish_file(self.path + ".part", self.path)
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.GSD({self.path!r}, {self.trigger!r})"
+
+
+def __dir__():
+    return __all__

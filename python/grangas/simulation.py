@@ -22,7 +22,7 @@ from .config import Config
 from .engine import Engine, Snapshot
 from .operations import DataSets, Operation
 
-__all__ = ["Simulation", "State"]
+__all__ = ["Simulation", "State", "Operations"]
 
 _PROTOCOL = "grangas.Simulation/1"  # the checkpoint's protocol state, a JSON object
 
@@ -34,16 +34,16 @@ class State:
     sigma / (sigma sqrt(m/T0)); times in sigma sqrt(m/T0).
     """
 
-    def __init__(self, sim):
+    def __init__(self, sim: "Simulation") -> None:
         self._sim = sim
 
-    def get_snapshot(self):
+    def get_snapshot(self) -> Snapshot:
         """The particles now: ``Snapshot(positions, velocities, ids, time, box_length)`` in id
         order, positions wrapped into [0, L). After an interrupted ``run()`` the particles are
         those of the interrupted moment, each brought to ``time``."""
         return self._sim._engine.snapshot()
 
-    def set_snapshot(self, snapshot):
+    def set_snapshot(self, snapshot: "Snapshot | tuple") -> None:
         """Replaces positions and velocities; the clock, the kick step, F and the counters go on.
 
         Parameters
@@ -63,48 +63,48 @@ class State:
         self._sim._set_snapshot(snapshot)
 
     @property
-    def time(self):
+    def time(self) -> float:
         """The engine's time in sigma sqrt(m/T0)."""
         return self._sim.time
 
     @property
-    def n_particles(self):
+    def n_particles(self) -> int:
         """N."""
         return self._sim.n_particles
 
     @property
-    def box_length(self):
+    def box_length(self) -> float:
         """L in sigma."""
         return self._sim.box_length
 
     @property
-    def stats(self):
+    def stats(self) -> dict:
         """The engine's cumulative counters (collisions, kicks, energies, virial, ...)."""
         return self._sim._engine.stats
 
-    def kinetic_energy(self):
+    def kinetic_energy(self) -> float:
         """The total kinetic energy sum m v^2 / 2 now."""
         return self._sim._engine.kinetic_energy()
 
-    def momentum(self):
+    def momentum(self) -> np.ndarray:
         """The total momentum sum m v now (a 3-vector)."""
         return self._sim._engine.momentum()
 
-    def temperature(self):
+    def temperature(self) -> float:
         """T of Eq. 6 now (variance per component about the mean velocity)."""
         return self._sim._engine.temperature()
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.State(N={self.n_particles}, t={self.time:.6g})"
 
 
 class Operations:
     """The operations attached to a Simulation, in the order they act at a common time."""
 
-    def __init__(self, sim):
+    def __init__(self, sim: "Simulation") -> None:
         self._sim, self._ops = sim, []
 
-    def append(self, op):
+    def append(self, op: Operation) -> None:
         """Attaches `op` (a Logger, Analyzer, Sampler or writer); it starts acting now."""
         if not isinstance(op, Operation):
             raise TypeError(f"an operation of grangas (Logger, GSD, ...), not "
@@ -112,30 +112,32 @@ class Operations:
         self._ops.append(op)
         op.begin(self._sim)
 
-    def extend(self, ops):
+    def extend(self, ops: "Iterable[Operation]") -> None:
         """Attaches each of `ops`."""
         for op in ops:
             self.append(op)
 
-    def __iadd__(self, ops):
+    def __iadd__(self, ops: "Operation | Iterable[Operation]") -> "Operations":
         self.extend([ops] if isinstance(ops, Operation) else ops)
         return self
 
-    def remove(self, op):
+    def remove(self, op: Operation) -> None:
         """Detaches `op` (its file is published first)."""
         self._ops.remove(op)
         op.end_run(self._sim)
 
-    def __iter__(self):
+    def __iter__(self) -> "Iterator[Operation]":
+        """The operations in the order they act."""
         return iter(list(self._ops))
 
-    def __len__(self):
+    def __len__(self) -> int:
+        """The number of operations attached."""
         return len(self._ops)
 
-    def __getitem__(self, k):
+    def __getitem__(self, k: int) -> Operation:
         return self._ops[k]
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return f"grangas.Operations({self._ops!r})"
 
 
@@ -160,14 +162,16 @@ class Simulation:
     Every run ends synchronised at its end (all particles at that time, as
     ``Engine.advance_to`` leaves them) and stops the engine at every time an operation acts.
     ``run(time=a); run(time=b)`` therefore equals ``run(time=a + b)`` bit for bit when the
-    split time is one at which the engine stops anyway: a time of an attached operation, or a
-    multiple of the engine's re-sort interval 2 tau with forcing. At any other split, the
+    split time is one at which the engine stops anyway: a time of an attached operation, a
+    kick time with global kicks (every particle is brought to each kick), or a multiple of the
+    engine's re-sort interval 2 tau with forcing. At any other split, the
     extra synchronisation rounds the positions differently (r + v (t2 - t1) + v (t3 - t2)
     against r + v (t3 - t1), ~1e-16), and since hard-sphere dynamics is chaotic the later
     numbers are statistically, not bitwise, the same.
     """
 
-    def __init__(self, config=None, /, **tables):
+    def __init__(self, config: "Config | dict | str | os.PathLike | None" = None, /,
+                 **tables: dict) -> None:
         cfg = config if isinstance(config, Config) and not tables else Config(config, **tables)
         seed = core.replica_seed(cfg["run.seed"], 0, cfg["run.replicas"])
         self._setup(cfg, seed, core.run_engine(cfg.to_toml()), core.Equilibration(cfg.to_toml()))
@@ -189,48 +193,48 @@ class Simulation:
 
     # --- the clock --------------------------------------------------------------------------
     @property
-    def time(self):
+    def time(self) -> float:
         """The engine's time in sigma sqrt(m/T0)."""
         return self._engine.time
 
     @property
-    def n_particles(self):
+    def n_particles(self) -> int:
         """N."""
         return len(self._engine)
 
     @property
-    def box_length(self):
+    def box_length(self) -> float:
         """L in sigma."""
         return self._engine.box_length
 
     @property
-    def noise_strength(self):
+    def noise_strength(self) -> float:
         """F of Eq. 3 in use (refined by :meth:`equilibrate` unless ``forcing.refine`` is
         false)."""
         return self._engine.noise_strength
 
     @property
-    def engine(self):
+    def engine(self) -> Engine:
         """The :class:`grangas.Engine` this Simulation advances."""
         return self._engine
 
     @property
-    def equilibration(self):
+    def equilibration(self) -> dict:
         """The equilibration's outcome: strength F, temperature and drift of its last stage,
         drift allowed, steady, stages done (run/equilibrate.hpp)."""
         return self._eq.result
 
     @property
-    def t_start(self):
+    def t_start(self) -> float:
         """Where the measurement starts: the end of :meth:`equilibrate`, else the start."""
         return self._t_start
 
     @property
-    def data_sets(self):
+    def data_sets(self) -> int:
         """The data-set times reached since :attr:`t_start`."""
         return self._sets
 
-    def data_set_time(self, k):
+    def data_set_time(self, k: int) -> float:
         """The time of data set k (0-based) from :attr:`t_start`: ``grangas run``'s
         ``data_set_time`` (k + 1 intervals on, shifted off the kick phase)."""
         return core.data_set_time(self.config.to_toml(), self.seed, self._t_start, int(k))
@@ -244,7 +248,7 @@ class Simulation:
         return self.data_set_time(k)
 
     # --- running ----------------------------------------------------------------------------
-    def equilibrate(self):
+    def equilibrate(self) -> dict:
         """Runs the paper's equilibration as ``grangas run`` does (run/equilibrate.hpp): stages
         of ``run.equilibration`` / 5 collision times, refining F toward ``forcing.temperature``
         (steady T scales as F^(2/3), Eq. 4) unless ``forcing.refine`` is false, then extra
@@ -267,7 +271,8 @@ class Simulation:
         for op in self.operations:
             op.begin(self)
 
-    def run(self, time=None, collisions=None, data_sets=None):
+    def run(self, time: "float | None" = None, collisions: "int | None" = None,
+            data_sets: "int | None" = None) -> "Simulation":
         """Advances the simulation; the operations act at their times on the way.
 
         Give exactly one of:
@@ -388,7 +393,7 @@ class Simulation:
         self._engine = Engine._wrap(old.config, e)
 
     # --- checkpoints ------------------------------------------------------------------------
-    def save(self, path):
+    def save(self, path: "str | os.PathLike") -> "str | os.PathLike":
         """Writes the Simulation to `path` as a replica checkpoint (run/checkpoint.hpp: header,
         checksum, the engine's whole state, the equilibration's progress, t_start, with its
         own bookkeeping as the protocol state), atomically.
@@ -406,7 +411,7 @@ class Simulation:
         return path
 
     @classmethod
-    def load(cls, path):
+    def load(cls, path: "str | os.PathLike") -> "Simulation":
         """The Simulation that :meth:`save` wrote to `path`, without operations.
 
         Raises
@@ -432,7 +437,11 @@ class Simulation:
         sim._sets, sim._fired = int(p["sets"]), float.fromhex(p["fired"])
         return sim
 
-    def __repr__(self):
+    def __repr__(self) -> str:
         return (f"grangas.Simulation(N={self.n_particles}, t={self.time:.6g} "
                 f"({self.time / self.tau:.6g} tau), F={self.noise_strength:.6g}, "
                 f"operations={len(self.operations)})")
+
+
+def __dir__():
+    return __all__

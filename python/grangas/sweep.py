@@ -10,7 +10,7 @@ from pathlib import Path
 __all__ = ["sweep", "sweep_table", "summary_numbers"]
 
 
-def _sweep_toml(spec, prefix=""):
+def _sweep_toml(spec: dict, prefix: str = "") -> str:
     """A sweep given as nested dicts ({"base": {"system": {...}}, "grid": {"system.e": [...]}})
     as the TOML text of a sweep file: one [table] per dict of scalars, dotted keys quoted."""
     from .config import _toml_value
@@ -24,7 +24,8 @@ def _sweep_toml(spec, prefix=""):
     return "\n".join(lines)
 
 
-def sweep(spec, out, jobs=1, quiet=True):
+def sweep(spec: "str | os.PathLike | dict", out: "str | os.PathLike", jobs: int = 1,
+          quiet: bool = True) -> "pandas.DataFrame":
     """Runs a sweep with the C++ sweep engine of ``grangas sweep`` (``sweep/sweep.hpp``).
 
     Parameters

@@ -92,7 +92,8 @@ def test_ctrl_c_stops_advance_to_and_run_within_0_2_s():
 def test_an_interrupted_advance_continues_bit_for_bit():
     # An interrupt between events leaves the state as the event loop had it; the next call
     # completes the same target. The interrupt is a KeyboardInterrupt raised by a SIGALRM
-    # handler 50 ms in (the 3rd alarm), well inside the ~4e5 events of 100 tau at N = 1000.
+    # handler at the first alarm, 10 ms in: the ~1e5 collisions and 1e3 global kicks of 100 tau
+    # at N = 1000 take ~0.5 s here, so even a machine 20 times faster is still inside them.
     cfg = grangas.Config(TINY, system={"n_particles": 1000}, engine={"threads": 1})
     a = grangas.Engine.from_config(cfg)
     b = grangas.Engine.from_config(cfg)
@@ -101,11 +102,10 @@ def test_an_interrupted_advance_continues_bit_for_bit():
 
     def handler(signum, frame):
         calls.append(1)
-        if len(calls) == 3:
-            raise KeyboardInterrupt
+        raise KeyboardInterrupt
 
     old = signal.signal(signal.SIGALRM, handler)
-    signal.setitimer(signal.ITIMER_REAL, 0.017, 0.017)
+    signal.setitimer(signal.ITIMER_REAL, 0.01, 0.01)
     try:
         a.advance_to(t_end)
         interrupted = False
@@ -114,7 +114,7 @@ def test_an_interrupted_advance_continues_bit_for_bit():
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
-    assert interrupted, "100 tau at N = 1000 take longer than 50 ms"
+    assert interrupted and calls, "100 tau at N = 1000 take longer than 10 ms"
     assert a.time < t_end
     mid = a.snapshot()
     assert np.all(np.isfinite(mid.positions)) and a.min_pair_distance() > 1 - 1e-9
