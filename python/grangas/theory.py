@@ -18,10 +18,10 @@ from ._core import core
 __all__ = ["NU0", "BOX_LENGTH_PAPER", "N_NU0_PAPER", "E_CROSSOVER", "CLOSE_PACKING",
            "a2_hs", "a2_hs_as_printed", "a2_mm", "chi", "collision_frequency",
            "compressibility_factor", "cooling_rate", "dissipation_parameter", "f_mb",
-           "kick_variance", "maxwell_exact", "mean_collision_time", "noise_strength",
+           "kick_variance", "maxwell_exact", "mean_collision_time", "mixture", "noise_strength",
            "number_density", "report", "report_text", "sonine", "sonine_coefficients",
            "sonine_mb_norm", "sonine_norm", "sonine_series", "temperature_from_strength",
-           "two_term_linear", "two_term_nonlinear"]
+           "temperature_ratios", "two_term_linear", "two_term_nonlinear"]
 
 _t = core.theory
 _Number = Union[float, np.ndarray]
@@ -273,6 +273,54 @@ def report_text(restitution: float, volume_fraction: float, temperature: Optiona
                 strength: Optional[float] = None) -> str:
     """``grangas theory`` as text: the table :func:`report` holds."""
     return _t.report_text(restitution, volume_fraction, temperature, strength)
+
+
+def mixture(species, restitution, volume_fraction: float,
+            temperature: Optional[float] = None, strength: Optional[float] = None) -> dict:
+    """The mixture theory of ``grangas theory --species ... --json`` as a dict: BMCSL contact
+    values, Garzo-Dufty cooling rates in the Maxwellian approximation and the temperature
+    ratios T_s / T of free cooling (``["cooling"]["temperature_ratio"]``) and of the steady
+    state heated by the equal random force (``["heated"]["temperature_ratio"]``, the balance
+    (3/2) zeta_s T_s = 3 F / m_s; None when every e = 1). docs/mixtures.md derives them.
+
+    Parameters
+    ----------
+    species : sequence of (float, float, float)
+        One ``(diameter, mass, fraction)`` per species; the fractions sum to 1.
+    restitution : float or array
+        One e for every pair, or the K x K symmetric table e_st.
+    volume_fraction : float
+        nu = sum_s n_s pi sigma_s^3 / 6.
+    temperature : float, optional
+        The mixture's T = sum_s x_s T_s (default 1), or give `strength` instead.
+    strength : float, optional
+        F of Eq. 3; T is then the heated steady one.
+    """
+    species = [[float(x) for x in s] for s in species]
+    k = len(species)
+    e = np.asarray(restitution, dtype=float)
+    table = np.full((k, k), float(e)) if e.ndim == 0 else e.reshape(k, k)
+    return json.loads(_t.mixture_json(species, table.ravel().tolist(), volume_fraction,
+                                      temperature, strength))
+
+
+def temperature_ratios(species, restitution, volume_fraction: float,
+                       heated: bool = False) -> np.ndarray:
+    """T_s / T per species (sum_s x_s T_s / T = 1), from :func:`mixture`.
+
+    Parameters
+    ----------
+    species, restitution, volume_fraction
+        As :func:`mixture`.
+    heated : bool
+        False: free cooling (all zeta_s equal); True: heated by the equal random force
+        (m_s zeta_s T_s equal). An elastic mixture has no heated state: ValueError.
+    """
+    r = mixture(species, restitution, volume_fraction)
+    key = "heated" if heated else "cooling"
+    if r[key] is None:
+        raise ValueError("an elastic mixture has no heated steady state")
+    return np.asarray(r[key]["temperature_ratio"])
 
 
 def f_mb(c: ArrayLike) -> np.ndarray:

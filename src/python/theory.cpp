@@ -4,8 +4,10 @@
 
 #include <optional>
 
+#include "core/errors.hpp"
 #include "python/bindings.hpp"
 #include "theory/enskog.hpp"
+#include "theory/mixture_report.hpp"
 #include "theory/report.hpp"
 #include "theory/sonine_a3.hpp"
 #include "theory/sonine_polynomials.hpp"
@@ -84,6 +86,23 @@ void bind_theory(py::module_& m) {
       },
       py::arg("restitution"), py::arg("volume_fraction"), py::arg("temperature") = py::none(),
       py::arg("strength") = py::none(), "`grangas theory` as text");
+  t.def(
+      "mixture_json",
+      [](const std::vector<std::vector<double>>& species, const std::vector<double>& restitution,
+         double nu, std::optional<double> temperature, std::optional<double> strength) {
+        th::MixtureState m;
+        for (const auto& s : species) {
+          if (s.size() != 3)
+            throw InputError("theory: a species is (diameter, mass, fraction)");
+          m.species.push_back({s[0], s[1], s[2]});
+        }
+        m.restitution = restitution;
+        m.volume_fraction = nu;
+        return th::mixture_json(m, temperature, strength).dump();
+      },
+      py::arg("species"), py::arg("restitution"), py::arg("volume_fraction"),
+      py::arg("temperature") = py::none(), py::arg("strength") = py::none(),
+      "`grangas theory --species ... --json` as JSON text (theory/mixture_report.hpp)");
   t.attr("A2_CROSSOVER") = th::kA2Crossover;
   t.attr("CLOSE_PACKING") = th::kClosePacking;
 }
