@@ -13,7 +13,7 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 
 from grangas._core import core
-from grangas_plots import fig_cooling, report
+from grangas_plots import fig_cooling, fig_mixture, report
 from grangas_plots.loader import RunError, discover_runs
 from grangas_plots.recorder import CannotDraw, Recorder
 from grangas_plots.registry import FIGURES
@@ -90,13 +90,16 @@ def run_figures(paths, out_dir, formats=("png", "pdf"), only=None, with_report=T
         return EXIT_INPUT
     for p in problems:
         print(f"grangas figures: {p}", file=sys.stderr)
-    if not runs and fig_cooling.discover_cooling(paths)[0]:
-        # Only free-cooling runs (docs/cooling.md): their figures, no paper figures.
+    if not runs and (fig_cooling.discover_cooling(paths)[0]
+                     or fig_mixture.discover_mixtures(paths)):
+        # Only free-cooling runs (docs/cooling.md) or mixtures (docs/mixtures.md, whose DSMC
+        # writes no results.h5): their figures, no paper figures.
         out_dir = Path(out_dir)
         out_dir.mkdir(parents=True, exist_ok=True)
         index = {"runs": [str(p) for p in paths], "notes": [], "drawn": [], "skipped": [],
                  "failed": [], "problems": problems}
         fig_cooling.draw_cooling(paths, out_dir, formats, log, index)
+        fig_mixture.draw_mixture(paths, out_dir, formats, log, index)
         (out_dir / "figures.json").write_text(json.dumps(index, indent=1) + "\n")
         return EXIT_OK
     if not runs:
@@ -112,6 +115,7 @@ def run_figures(paths, out_dir, formats=("png", "pdf"), only=None, with_report=T
         f"; figures into {out_dir}")
     index = draw_figures(sel, out_dir, formats, only, log)
     fig_cooling.draw_cooling(paths, out_dir, formats, log, index)
+    fig_mixture.draw_mixture(paths, out_dir, formats, log, index)
     if only:
         _keep_earlier(out_dir, index, only)
     index["problems"] = problems

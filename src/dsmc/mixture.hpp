@@ -3,7 +3,7 @@
 // the BMCSL contact values chi_st, the reduced-mass rule with e_st), the species label of every
 // particle, and the per-species moments measured at a data set (T_s, a2_s).
 //
-// Rates: one grain of s meets grains of t at n_t chi_st pi sigma_st^2 <|g|> (Enskog's
+// Rates: one grain of s meets grains of t at n_t chi_st pi sigma_st^2 ⟨|g|⟩ (Enskog's
 // homogeneous collision operator of a mixture; theory/mixture.hpp). The solver draws pairs
 // uniformly at the majorant n pi max_st(chi_st sigma_st^2) g_max and accepts a pair with
 // w_st |g| / g_max, so species t is met in proportion to its share of the group.
@@ -42,7 +42,7 @@ std::vector<double> particle_masses(const std::vector<uint8_t>& labels,
                                     const std::vector<theory::MixtureSpecies>& species);
 
 // Per-species moments of one set of velocities, relative to the centre-of-mass velocity:
-// T_s = m_s <|v - V|^2>_s / 3 and a2_s = (3/5) <|v - V|^4>_s / <|v - V|^2>_s^2 - 1 (the
+// T_s = m_s ⟨|v - V|^2⟩_s / 3 and a2_s = (3/5) ⟨|v - V|^4⟩_s / ⟨|v - V|^2⟩_s^2 - 1 (the
 // fourth-moment Sonine coefficient of Eq. 20 in species s's own thermal units).
 struct SpeciesMoments {
   std::vector<double> temperature, a2;

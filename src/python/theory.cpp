@@ -92,8 +92,7 @@ void bind_theory(py::module_& m) {
          double nu, std::optional<double> temperature, std::optional<double> strength) {
         th::MixtureState m;
         for (const auto& s : species) {
-          if (s.size() != 3)
-            throw InputError("theory: a species is (diameter, mass, fraction)");
+          if (s.size() != 3) throw InputError("theory: a species is (diameter, mass, fraction)");
           m.species.push_back({s[0], s[1], s[2]});
         }
         m.restitution = restitution;

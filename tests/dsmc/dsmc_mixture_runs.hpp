@@ -25,12 +25,14 @@ inline DsmcMixture binary(double d1, double m1, double d2, double m2, double e, 
 
 // x = 1/2, equal sizes, masses 1 and mass_ratio, nu = 0.01: free cooling in scaled variables
 // (run.protocol = "cooling") or heated by white noise at T = 1; 40 tau of equilibration, then
-// `sets` data sets 5 tau apart, dt = 0.05 tau.
+// `sets` data sets 5 tau apart, time step dt (in tau).
 inline nlohmann::json run_binary(double e, double mass_ratio, bool heated, uint32_t n, int sets,
-                                 uint64_t seed, double nu = 0.01) {
+                                 uint64_t seed, double nu = 0.01,
+                                 double dt = 0.05) {
   const Config c = parse_config(
       "", {"system.restitution=" + std::to_string(e), "system.n_particles=" + std::to_string(n),
-           "system.volume_fraction=" + std::to_string(nu), "dsmc.time_step=0.05", "dsmc.threads=2",
+           "system.volume_fraction=" + std::to_string(nu),
+           "dsmc.time_step=" + std::to_string(dt), "dsmc.threads=2",
            "run.seed=" + std::to_string(seed), "run.equilibration=40",
            "run.data_sets=" + std::to_string(sets), "run.data_set_interval=5",
            heated ? "forcing.kind=\"white_noise\"" : "forcing.kind=\"none\"",
