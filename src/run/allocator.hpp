@@ -8,8 +8,11 @@ namespace grangas {
 // glibc: blocks of 1 MiB and more are mapped and unmapped on their own, so that memory freed
 // between phases (the engine's batch scratch, released before the correlation pass) leaves
 // the process. glibc's default threshold moves up to the size of large blocks once they are
-// freed, and blocks below it come from the heap: with it, bench_run's peak at N = 477,500 was
-// 438-458 B/particle; with this, 378. Idempotent; a no-op elsewhere.
+// freed, and blocks below it come from the heap, which then serves the correlation pass.
+// bench_run at N = 477,500 (2-core EPYC VM, glibc 2.36, commit 1b63208, alternating): 483-491
+// B/particle without it, 377 with it, for 3 % more CPU time (20.5-21.4 s against 21.3-21.7);
+// through grangas.run 454 and 346 beyond the interpreter. Idempotent; a no-op elsewhere.
+// Tests: Cli.ARunsPeakMemoryGrowsWithNoMoreThanTheModelSays, python.test_run_memory.
 void use_run_allocator_settings();
 
 }  // namespace grangas
