@@ -72,6 +72,11 @@ class Run:
         """The number of data sets measured (summary.json's ``data_sets``)."""
         return self.data_sets
 
+    def __bool__(self) -> bool:
+        """Always True: a Run is a directory that exists, even with no data set yet (without
+        this, ``len`` would make ``if run:`` false for a run that measured none)."""
+        return True
+
     def __iter__(self):
         """Each data set's quantities, ``to_xarray().isel(data_set=j)`` for j = 0, 1, ..."""
         ds = self.to_xarray()

@@ -111,7 +111,11 @@ def test_a_finished_run_leaves_no_lock(two_replicas):
 
 def test_run_is_a_container_of_its_data_sets(two_replicas):
     run, _ = two_replicas
-    assert len(run) == 3
+    assert len(run) == 3 and bool(run)
+    started = run.path.parent / "started"  # a run directory before its first data set
+    started.mkdir()
+    (started / "config.toml").write_text((run.path / "config.toml").read_text())
+    assert grangas.Run(started)  # truthy, though it has no summary.json for len() yet
     sets = list(run)
     assert len(sets) == 3
     f = run.curve("distribution/f").per_set
