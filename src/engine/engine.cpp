@@ -147,6 +147,9 @@ void Engine::canonicalize(bool new_window) {
   reorder();
   ke_ = kinetic_energy();
   if (!new_window) return;
+  // A new segment: time has moved since the watchdog's last look (a judged window, unless
+  // the engine was just loaded).
+  if (watch_t0_ != -EventTree::kNever && t_now_ - watch_t0_ > progress_least()) ++progress_looks_;
   events_ = 0;
   collisions_in_window_ = 0;
   collapse_t0_ = t_now_;
@@ -344,15 +347,20 @@ void Engine::check_collapse() {
 // at the shortest kick interval, 2^24 events >= 2^24 * 2e-4 tau / (3 N) = 1100 tau / N against
 // a window of 1e-6 * 2^20 tau / (5 N) = 0.2 tau / N (run/plan.cpp), and a collapse is caught
 // 16 times earlier by check_collapse(). A damaged state that loops in place is caught here.
+double Engine::progress_least() const {
+  return std::max(p_.collapse_window,
+                  64 * std::numeric_limits<double>::epsilon() * std::abs(t_now_));
+}
+
 void Engine::check_progress() {
   const double moved = t_now_ - watch_t0_;
-  const double least =
-      std::max(p_.collapse_window, 64 * std::numeric_limits<double>::epsilon() * std::abs(t_now_));
+  const double least = progress_least();
   if (!(moved > least))
     throw StuckError(fmt::format(
         "the event loop made no progress: {} events advanced time by {:.3g} (at least {:.3g} "
         "expected) at t = {:.17g}; the state is damaged",
         p_.watch_events, moved, least, t_now_));
+  if (watch_t0_ != -EventTree::kNever) ++progress_looks_;
   watch_t0_ = t_now_;
 }
 

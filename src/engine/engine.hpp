@@ -171,6 +171,11 @@ class Engine {
   void restore_stats(const EngineStats& s) { stats_ = s; }
   uint64_t kick_step() const { return kick_step_; }
   double next_kick_time() const { return next_kick_; }
+  // Windows the progress watchdog has judged since this engine was built or loaded: looks
+  // every watch_events events, and segment starts, at which time had moved by more than it
+  // asks (the first window after a load has no start and is not judged). A resumed state has
+  // proven it is not stuck once this is > 0. Not state: no result depends on it.
+  uint64_t progress_looks() const { return progress_looks_; }
   // Smallest pair distance over all pairs in units of the pair's contact distance sigma_ij
   // (< 1: an overlap), O(N^2): the overlap check of the tests.
   double min_pair_distance_all_pairs() const;
@@ -207,6 +212,7 @@ class Engine {
   void check_collapse();
   // The watchdog (engine.cpp): time must move every watch_events events.
   void check_progress();
+  double progress_least() const;  // the least time a window of events must move
   // prediction (predict.cpp)
   template <bool kMix>
   void predict_cells(uint32_t i, int axis, int dir, uint32_t skip);  // dir 0: all 27 cells
@@ -324,7 +330,8 @@ class Engine {
   double collapse_t0_ = 0;
   // The watchdog's last look (not state: set at every segment start and state load).
   double watch_t0_ = 0;
-  bool in_segment_ = false;  // advance_to() was interrupted inside a segment towards target_
+  uint64_t progress_looks_ = 0;  // see progress_looks()
+  bool in_segment_ = false;      // advance_to() was interrupted inside a segment towards target_
   double target_ = 0, segment_t0_ = 0;
   std::vector<CollisionRecord>* log_ = nullptr;
   std::vector<double> last_collision_;  // TC model: time of each id's last collision

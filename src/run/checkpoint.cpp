@@ -346,11 +346,12 @@ ReplicaState run_with_fallback(std::optional<LoadedCheckpoint> resume,
   }
 }
 
-void CheckpointWriter::write(const ReplicaState& s, const Engine* eng, bool particles) {
+void CheckpointWriter::write(const ReplicaState& s, const Engine* eng, bool particles,
+                             bool rotate) {
   const fs::path cur = dir_ / kCheckpointFile, prev = dir_ / kCheckpointPrevFile;
   std::error_code ec;
   // rename() is atomic: at every moment an intact newest or previous checkpoint exists.
-  if (newest_ok_ && fs::exists(cur, ec)) fs::rename(cur, prev);
+  if (rotate && newest_ok_ && fs::exists(cur, ec)) fs::rename(cur, prev);
   // Streamed in 1 MiB chunks, hashed on the way; the header (length, checksum) is written in
   // its place last, before the file is synced and renamed, so a torn file is never visible.
   write_file_atomic_stream(cur, [&](AtomicFileOut& out) {

@@ -70,7 +70,10 @@ class CheckpointWriter {
   // and s.vel: no copy of the state is ever held (~300 bytes per particle at the peak
   // before). The file is the same, byte for byte, as encode_checkpoint of s with those fields
   // filled from the engine (save_state; state_by_id if `particles`).
-  void write(const ReplicaState& s, const Engine* eng = nullptr, bool particles = true);
+  // rotate = false: checkpoint.bin is replaced and .prev kept (the newest file holds a resumed
+  // state not yet proven to make progress, which must never push out the previous one).
+  void write(const ReplicaState& s, const Engine* eng = nullptr, bool particles = true,
+             bool rotate = true);
 
  private:
   std::filesystem::path dir_;

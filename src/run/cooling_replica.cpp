@@ -59,7 +59,7 @@ ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedChec
   if (st.phase == ReplicaPhase::Done) return st;
   const double e = plan.restitution;
   ReplicaSession session(
-      job, st, resume ? resume->newest_ok : true,
+      job, st, resume ? resume->newest_ok : true, resume.has_value(),
       [&](const Engine&) { st.protocol_state = encode_cooling_progress(prog); },
       false);  // the engine state alone: a cooling checkpoint holds no particles by id
   const Engine::Interrupt& interrupt = session.interrupt();

@@ -69,7 +69,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
                               st.config_toml,
                               st.phase == ReplicaPhase::Measuring ? st.sets.size() : 0);
   ReplicaSession session(
-      job, st, resume ? resume->newest_ok : true,
+      job, st, resume ? resume->newest_ok : true, resume.has_value(),
       [&](const Engine& e) {
         st.kick_step = e.kick_step();
         st.strength = e.noise_strength();

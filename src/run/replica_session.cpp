@@ -11,12 +11,13 @@
 namespace grangas {
 
 ReplicaSession::ReplicaSession(const ReplicaJob& job, ReplicaState& st, bool newest_ok,
-                               std::function<void(const Engine&)> save, bool by_id)
+                               bool resumed, std::function<void(const Engine&)> save, bool by_id)
     : job_(job),
       st_(st),
       writer_(job.dir, newest_ok),
       save_(std::move(save)),
       by_id_(by_id),
+      resumed_(resumed),
       wall0_(Clock::now()),
       last_checkpoint_(wall0_),
       last_wake_(wall0_),
@@ -33,7 +34,7 @@ void ReplicaSession::checkpoint(const Engine& eng) {
   st_.wall_seconds = wall_before_ + seconds_since(wall0_);
   // The engine state (and the particles by id) go straight from the engine into the file:
   // no copy of them (~300 bytes per particle at N = 477,500) is ever held.
-  writer_.write(st_, &eng, by_id_);
+  writer_.write(st_, &eng, by_id_, !resumed_ || eng.progress_looks() > 0);
   ++st_.sequence;
   last_checkpoint_ = Clock::now();
 }

@@ -22,8 +22,12 @@ namespace grangas {
 class ReplicaSession {
  public:
   // `save` fills the protocol's part of `st` from the engine before every checkpoint;
-  // `by_id`: the checkpoint also holds the particles by id (run/checkpoint.hpp).
-  ReplicaSession(const ReplicaJob& job, ReplicaState& st, bool newest_ok,
+  // `by_id`: the checkpoint also holds the particles by id (run/checkpoint.hpp). `resumed`:
+  // st came from a checkpoint; until the engine's watchdog has judged a window of it
+  // (Engine::progress_looks), checkpoints replace checkpoint.bin and keep .prev, so a damaged
+  // state that runs in place for longer than output.checkpoint_seconds before the watchdog
+  // stops it never pushes the good previous checkpoint out (run_with_fallback needs it).
+  ReplicaSession(const ReplicaJob& job, ReplicaState& st, bool newest_ok, bool resumed,
                  std::function<void(const Engine&)> save, bool by_id);
   ReplicaSession(const ReplicaSession&) = delete;
   ReplicaSession& operator=(const ReplicaSession&) = delete;
@@ -49,6 +53,7 @@ class ReplicaSession {
   CheckpointWriter writer_;
   std::function<void(const Engine&)> save_;
   bool by_id_;
+  bool resumed_;
   Clock::time_point wall0_, last_checkpoint_, last_wake_;
   double wall_before_, wake_, fraction_ = 0;
   Engine::Interrupt interrupt_;

@@ -17,7 +17,9 @@
 #include "io/atomic_file.hpp"
 #include "run/checkpoint.hpp"
 #include "run/checkpoint_checks.hpp"
+#include "run/plan.hpp"
 #include "run/protocol.hpp"
+#include "run/replica_session.hpp"
 #include "run/run.hpp"
 
 namespace grangas {
@@ -226,6 +228,41 @@ TEST_F(Meaning, AnExtendedRunChecksItsCheckpointsToo) {
   bad.sets[1].temperature = 1e300;
   bad.engine_state.clear();
   EXPECT_THROW(proto.check_meaning(bad, extended, plan, 0), InputError);
+}
+
+// A resumed state may be one that runs in place until the watchdog stops it: until the engine
+// has judged a window of it (progress_looks() > 0), the session's checkpoints replace
+// checkpoint.bin and keep checkpoint.prev.bin, the file the fallback needs; once judged,
+// they rotate as always. (Before, a damaged checkpoint.bin was rotated over the good .prev by
+// the first checkpoint written, so the fallback ran the damaged state again.)
+TEST_F(Meaning, AResumedStateKeepsThePreviousCheckpointUntilTheWatchdogHasJudgedIt) {
+  install(good_);
+  write_file_atomic(dir_ / kCheckpointFile, "the newest, maybe damaged");
+  const std::string prev = slurp(dir_ / kCheckpointPrevFile);
+  EngineParams ep = engine_params(plan_, config_);
+  ep.interrupt_every = 256;  // the watchdog looks on the interrupt's branch
+  ep.watch_events = 256;
+  Engine eng(ep, good_.engine_state);
+  ReplicaState st = good_;
+  const ReplicaJob job{config_, plan_, 0, dir_, [](const std::string&) {}, {}};
+  ReplicaSession session(job, st, true, true, nullptr, true);
+  ASSERT_EQ(eng.progress_looks(), 0u);
+  session.checkpoint(eng);
+  EXPECT_EQ(slurp(dir_ / kCheckpointPrevFile), prev);
+  const std::string first = slurp(dir_ / kCheckpointFile);
+  EXPECT_NE(first, "the newest, maybe damaged");
+  // 64 particles: events until the watchdog has judged a window (a few of 256 each).
+  for (int i = 0; i < 1000 && eng.progress_looks() == 0; ++i)
+    eng.advance_to(eng.time() + plan_.collision_time);
+  ASSERT_GT(eng.progress_looks(), 0u);
+  session.checkpoint(eng);
+  EXPECT_EQ(slurp(dir_ / kCheckpointPrevFile), first);
+  // A fresh replica's session rotates from its first checkpoint.
+  ReplicaSession fresh(job, st, true, false, nullptr, true);
+  const std::string newest = slurp(dir_ / kCheckpointFile);
+  Engine unjudged(ep, good_.engine_state);
+  fresh.checkpoint(unjudged);
+  EXPECT_EQ(slurp(dir_ / kCheckpointPrevFile), newest);
 }
 
 }  // namespace
