@@ -15,6 +15,7 @@
 
 #include "dsmc/simulate.hpp"
 #include "io/config.hpp"
+#include "theory/enskog.hpp"
 #include "util/test_util.hpp"
 
 namespace grangas::testing_cooling {
@@ -38,9 +39,9 @@ inline std::string last_log_line(const std::filesystem::path& dir) {
 
 // Seeds of an unstable box (e = 0.5); the growth rates of the seeds give the statistical error.
 // `dirs`, if given, receives the run directories.
-inline std::vector<nlohmann::json> unstable_runs(int n, double nu, int seeds, double collisions,
-                                                 int samples, const std::string& tag,
-                                                 std::vector<std::filesystem::path>* dirs = nullptr) {
+inline std::vector<nlohmann::json> unstable_runs(
+    int n, double nu, int seeds, double collisions, int samples, const std::string& tag,
+    std::vector<std::filesystem::path>* dirs = nullptr) {
   std::vector<nlohmann::json> runs;
   for (int s = 1; s <= seeds; ++s) {
     const std::filesystem::path dir = fresh_dir(tag + std::to_string(s));
@@ -99,7 +100,36 @@ inline double check_haff_and_homogeneous(const std::vector<nlohmann::json>& runs
   EXPECT_TRUE(j0["theory"]["shear_stable"].get<bool>());
   const int seeds = int(runs.size());
   const size_t m = j0["series"]["time"].size();
-  // ln(T / T_Haff) at every sample: its spread over the seeds is the statistical error.
+  // The theory: Haff's law with the Enskog cooling rate zeta = zeta_E(T) (1 + 3 a2 / 16) at the
+  // gas's own a2(t) (van Noije & Ernst's first Sonine correction). The run's haff_temperature
+  // holds a2 at its scaling value from t = 0, but the gas starts Maxwellian (a2 = 0) and its a2
+  // relaxes over the first few collisions (to 0.048 here, against 0.0525 of the first Sonine
+  // approximation), so it cools slower at first: ln(T / T_Haff) settles at ~+0.005, more than
+  // the 4 standard errors below (0.004 at 24 seeds), and a pass or a failure depended on the
+  // realisation. With zeta = zeta_1(a2) sqrt(T), T^(-1/2) grows by (1/2) integral zeta_1(a2) dt,
+  // which the trapezoid gives exactly for a2 linear between samples; a2(t) is the mean over
+  // the seeds (its noise, ~0.004 per sample, moves ln T by < 0.001).
+  std::vector<double> a2_mean(m, 0.0);
+  for (const auto& j : runs)
+    for (size_t k = 0; k < m; ++k) a2_mean[k] += j["series"]["a2"][k].get<double>() / seeds;
+  auto theory_temperature = [&](const nlohmann::json& j) {
+    std::vector<double> t(m);
+    double inv_sqrt = 1.0 / std::sqrt(j["series"]["temperature"][0].get<double>());
+    t[0] = j["series"]["temperature"][0].get<double>();
+    const double nu = j["config"]["system"]["volume_fraction"].get<double>();
+    for (size_t k = 1; k < m; ++k) {
+      const double dt =
+          j["series"]["time"][k].get<double>() - j["series"]["time"][k - 1].get<double>();
+      inv_sqrt += 0.25 * dt *
+                  (theory::cooling_rate(e, nu, 1.0, a2_mean[k - 1]) +
+                   theory::cooling_rate(e, nu, 1.0, a2_mean[k]));
+      t[k] = 1.0 / (inv_sqrt * inv_sqrt);
+    }
+    return t;
+  };
+  std::vector<std::vector<double>> predicted;
+  for (const auto& j : runs) predicted.push_back(theory_temperature(j));
+  // ln(T / T_theory) at every sample: its spread over the seeds is the statistical error.
   // Expected size (no allowance for anything else: a failure is a defect to find):
   //  * at a fixed number of collisions per particle c: a collision with normal relative speed
   //    g_n removes (1 - e^2) g_n^2 / 4 of the energy (3/2) N T, and the collision-weighted
@@ -114,9 +144,9 @@ inline double check_haff_and_homogeneous(const std::vector<nlohmann::json>& runs
   double decades = 0, worst = 0;
   for (size_t k = 1; k < m; ++k) {
     double mean = 0, sq = 0;
-    for (const auto& j : runs) {
-      const double r = std::log(j["series"]["temperature"][k].get<double>() /
-                                j["series"]["haff_temperature"][k].get<double>());
+    for (size_t i = 0; i < runs.size(); ++i) {
+      const double r =
+          std::log(runs[i]["series"]["temperature"][k].get<double>() / predicted[i][k]);
       mean += r / seeds;
       sq += r * r;
     }
@@ -130,7 +160,7 @@ inline double check_haff_and_homogeneous(const std::vector<nlohmann::json>& runs
     decades = std::log10(j0["series"]["temperature"][0].get<double>() /
                          j0["series"]["temperature"][k].get<double>());
   }
-  std::cout << "Haff: largest |mean ln(T/T_Haff)| / tolerance = " << worst << "\n";
+  std::cout << "Haff: largest |mean ln(T/T_theory)| / tolerance = " << worst << "\n";
   // The box is below L_c: the report says the run stayed homogeneous.
   for (const auto& j : runs) {
     EXPECT_TRUE(j["analysis"]["homogeneous"].get<bool>());
