@@ -264,24 +264,28 @@ TEST_F(Sweep, MpiSweepIntoALockedDirectoryExitsTwo) {
 // resume under mpirun to the run that was never interrupted, bit for bit.
 TEST_F(Sweep, SigtermToMpirunLeavesCheckpointsThatResume) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not found";
-  const fs::path cfg = dir_ / "long.toml";
-  // ~10^5 collisions per replica: a second, so the signal sent at the first checkpoint (a few
-  // ms in) arrives mid-run on any machine.
-  std::ofstream(cfg) << "[system]\nn_particles = 1000\n[run]\nequilibration = 10\n"
-                        "data_sets = 16\ndata_set_interval = 10\nreplicas = 2\n"
-                        "[measure]\ncorrelations = false\n[output]\ncheckpoint_seconds = 0.001\n";
-  const fs::path ref = dir_ / "ref", out = dir_ / "out";
-  ASSERT_EQ(run({GRANGAS_EXE, "run", cfg.string(), "--out", ref.string(), "-q"}, dir_ / "ref.log"),
-            0)
-      << slurp(dir_ / "ref.log");
-  std::vector<std::string> cmd =
-      under_mpirun({GRANGAS_EXE, "run", cfg.string(), "--out", out.string(), "-q"}, 2);
-  const pid_t pid = spawn(cmd, dir_ / "mpi.log");  // `exec mpirun`: pid is mpirun's
-  const bool started = wait_for_file(out / "replica-1" / "checkpoint.bin", pid, 60);
-  if (started) ::kill(pid, SIGTERM);
-  const int code = wait_exit(pid);
-  const std::string log = slurp(dir_ / "mpi.log");
-  ASSERT_TRUE(started) << log;
+  // The signal goes to mpirun once both replicas have written a checkpoint; Open MPI passes it
+  // on within some fraction of a second, and a run that finished before that proves nothing:
+  // then the run is made 4x longer and tried again (~10^5 collisions per replica at first).
+  const fs::path cfg = dir_ / "long.toml", out = dir_ / "out";
+  int code = 0;
+  std::string log;
+  for (int sets = 16; sets <= 1024; sets *= 4) {
+    fs::remove_all(out);
+    std::ofstream(cfg) << "[system]\nn_particles = 1000\n[run]\nequilibration = 10\n"
+                       << "data_sets = " << sets << "\ndata_set_interval = 10\nreplicas = 2\n"
+                       << "[measure]\ncorrelations = false\n[output]\ncheckpoint_seconds = 0.001\n";
+    const pid_t pid =
+        spawn(under_mpirun({GRANGAS_EXE, "run", cfg.string(), "--out", out.string(), "-q"}, 2),
+              dir_ / "mpi.log");  // `exec mpirun`: pid is mpirun's
+    const bool started = wait_for_file(out / "replica-0" / "checkpoint.bin", pid, 60) &&
+                         wait_for_file(out / "replica-1" / "checkpoint.bin", pid, 60);
+    if (started) ::kill(pid, SIGTERM);
+    code = started ? wait_exit(pid) : -1;
+    log = slurp(dir_ / "mpi.log");
+    ASSERT_TRUE(started) << log;
+    if (!(code == 0 && fs::exists(out / "summary.json"))) break;  // else: done before the signal
+  }
   EXPECT_EQ(code, 1) << log;  // Open MPI's, not grangas's: see above
   EXPECT_NE(log.find("interrupted by SIGTERM; checkpoints written"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
@@ -292,6 +296,10 @@ TEST_F(Sweep, SigtermToMpirunLeavesCheckpointsThatResume) {
                 dir_ / "resume.log"),
             0)
       << slurp(dir_ / "resume.log");
+  const fs::path ref = dir_ / "ref";  // the same run, never interrupted, on threads
+  ASSERT_EQ(run({GRANGAS_EXE, "run", cfg.string(), "--out", ref.string(), "-q"}, dir_ / "ref.log"),
+            0)
+      << slurp(dir_ / "ref.log");
   EXPECT_EQ(physics(out / "summary.json"), physics(ref / "summary.json"));
   EXPECT_EQ(h5_datasets(out / "results.h5"), h5_datasets(ref / "results.h5"));
 }
