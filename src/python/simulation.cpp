@@ -19,7 +19,6 @@
 #include "run/plan.hpp"
 #include "run/replica.hpp"
 #include "run/run.hpp"
-#include "run/start_state.hpp"
 #include "run/thermo.hpp"
 #include "sweep/sweep.hpp"
 
@@ -32,12 +31,8 @@ Engine run_engine(const std::string& toml_text) {
   const Config c = parse_config(toml_text);
   const RunPlan plan = make_plan(c);
   const uint64_t seed = replica_seed(c.run.seed, 0, uint32_t(c.run.replicas));
-  Config rc = c;
-  rc.run.seed = seed;
-  EngineParams ep = engine_params(plan, rc);
-  ep.threads = unsigned(c.engine.threads);  // 0: all cores; results do not depend on it
-  StartState start = start_state(c, plan, seed);
-  return Engine(ep, start.pos, start.vel);
+  return fresh_replica_engine(replica_engine_params(plan, c, seed, unsigned(c.engine.threads)), c,
+                              plan, seed);
 }
 
 py::dict thermo_dict(const Thermo& t) {

@@ -145,10 +145,8 @@ py::tuple load_simulation(const std::string& path) {
   if (st.engine_state.empty())
     throw InputError("Simulation.load: '" + path + "' holds no engine state (a version-1 file)");
   const Config c = parse_config(st.config_toml);
-  Config rc = c;
-  rc.run.seed = st.seed;
-  EngineParams ep = engine_params(make_plan(c), rc);
-  ep.threads = unsigned(c.engine.threads);
+  const EngineParams ep =
+      replica_engine_params(make_plan(c), c, st.seed, unsigned(c.engine.threads));
   std::unique_ptr<Engine> e;
   try {
     e = std::make_unique<Engine>(ep, st.engine_state);

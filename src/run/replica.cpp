@@ -40,23 +40,32 @@ fs::path replica_dir(const fs::path& run_dir, uint32_t replica, uint32_t replica
   return replicas <= 1 ? run_dir : run_dir / fmt::format("replica-{}", replica);
 }
 
+EngineParams replica_engine_params(const RunPlan& plan, const Config& config, uint64_t seed,
+                                   unsigned threads) {
+  Config rc = config;
+  rc.run.seed = seed;
+  EngineParams ep = engine_params(plan, rc);
+  ep.threads = threads;
+  return ep;
+}
+
+Engine fresh_replica_engine(const EngineParams& ep, const Config& config, const RunPlan& plan,
+                            uint64_t seed) {
+  const StartState start = start_state(config, plan, seed);  // freed before the run goes on
+  return Engine(ep, start.pos, start.vel);
+}
+
 ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> resume) {
   const RunPlan& plan = job.plan;
   fs::create_directories(job.dir);
   ReplicaState st = resume ? std::move(resume->state) : fresh_state(job);
   if (st.phase == ReplicaPhase::Done) return st;
 
-  Config rc = job.config;
-  rc.run.seed = st.seed;
-  EngineParams ep = engine_params(plan, rc);
-  ep.threads = job.engine_threads;
+  EngineParams ep = replica_engine_params(plan, job.config, st.seed, job.engine_threads);
   if (resume && ep.forcing) ep.forcing->strength = st.strength;
-  std::optional<StartState> start;
-  if (!resume) start = start_state(job.config, plan, st.seed);
-  Engine eng = !resume                    ? Engine(ep, start->pos, start->vel)
+  Engine eng = !resume                    ? fresh_replica_engine(ep, job.config, plan, st.seed)
                : !st.engine_state.empty() ? Engine(ep, st.engine_state)
                                           : Engine(ep, st.pos, st.vel, st.time, st.kick_step);
-  start.reset();
   if (resume) eng.restore_stats(st.stats);
   std::string().swap(st.engine_state);  // the engine holds the state now; checkpoints stream it
   std::vector<Vec3>().swap(st.pos);

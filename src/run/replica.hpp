@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/engine.hpp"
 #include "io/config.hpp"
 #include "run/checkpoint.hpp"
 #include "run/plan.hpp"
@@ -40,6 +41,15 @@ struct ReplicaJob {
   std::function<void(double, const std::string&)> progress;
   unsigned engine_threads = 1;  // threads of the engine's batch work (results do not depend on it)
 };
+
+// The engine parameters of a replica whose seed is `seed` (engine_params of the plan with the
+// replica's kick seed) on `threads` batch threads (0: all cores; results do not depend on it).
+EngineParams replica_engine_params(const RunPlan& plan, const Config& config, uint64_t seed,
+                                   unsigned threads);
+// A fresh replica's engine at t = 0 from start_state (the lattice or system.initial): what
+// run_replica starts from, and grangas.Simulation too.
+Engine fresh_replica_engine(const EngineParams& ep, const Config& config, const RunPlan& plan,
+                            uint64_t seed);
 
 // Runs the replica from `resume` (a loaded checkpoint) or from the start, checkpointing
 // every output.checkpoint_seconds and at the end. Returns the last state: phase Done when
