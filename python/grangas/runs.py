@@ -13,6 +13,7 @@ import os
 import signal
 import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -21,6 +22,11 @@ from .config import Config, _overrides
 from .estimate import _with_estimates
 from .progress import make_reporter
 from . import results, tables
+
+if TYPE_CHECKING:  # the types of the annotations only; imported when a method needs them
+    import MDAnalysis
+    import pandas
+    import xarray
 
 __all__ = ["Run", "analyze", "load", "run", "resume"]
 

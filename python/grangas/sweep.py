@@ -6,6 +6,10 @@ import os
 import warnings
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:  # annotations only: pandas is imported when asked for
+    import pandas
 
 __all__ = ["sweep", "sweep_table", "summary_numbers"]
 

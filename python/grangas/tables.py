@@ -8,11 +8,16 @@ they work as attributes (``ds.distribution_f``); the data sets' own records (dat
 drop the prefix (``temperature``, ``n_particles``, ``time``).
 """
 import re
+from typing import TYPE_CHECKING
 
 import h5py
 import numpy as np
 
 from . import results
+
+if TYPE_CHECKING:  # annotations only: xarray and pandas are imported when asked for
+    import pandas
+    import xarray
 
 __all__ = ["to_xarray", "to_dataframe"]
 

@@ -4,8 +4,15 @@ a GSD file for HOOMD-blue and OVITO.
 Reduced units throughout (sigma = m = 1, time sigma sqrt(m/T0)); MDAnalysis is told not to
 convert them. A GSD frame centres the box on the origin, as HOOMD does: x_gsd = x - L/2.
 """
+import os
+from typing import TYPE_CHECKING
+
 import h5py
 import numpy as np
+
+if TYPE_CHECKING:  # annotations only: MDAnalysis and gsd are imported when asked for
+    import gsd.hoomd
+    import MDAnalysis
 
 from .engine import Snapshot
 
