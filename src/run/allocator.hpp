@@ -10,7 +10,8 @@ namespace grangas {
 // the process. glibc's default threshold moves up to the size of large blocks once they are
 // freed, and blocks below it come from the heap, which then serves the correlation pass.
 // bench_run at N = 477,500 (2-core EPYC VM, glibc 2.36, commit 1b63208, alternating): 483-491
-// B/particle without it, 377 with it, for 3 % more CPU time (20.5-21.4 s against 21.3-21.7);
+// B/particle without it, 377 with it, for 3 % more CPU time (20.5-21.4 s against 21.3-21.7:
+// the pages given back are faulted in again in each data set, ~26,000 faults per data set);
 // through grangas.run 454 and 346 beyond the interpreter. Idempotent; a no-op elsewhere.
 // Tests: Cli.ARunsPeakMemoryGrowsWithNoMoreThanTheModelSays, python.test_run_memory.
 void use_run_allocator_settings();
