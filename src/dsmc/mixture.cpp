@@ -5,7 +5,22 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "io/config_species.hpp"
+
 namespace grangas::dsmc {
+
+DsmcMixture mixture_of(const Config& c) {
+  DsmcMixture m;
+  if (c.species.empty()) return m;
+  const double n = double(c.system.n_particles);
+  for (const SpeciesConfig& s : c.species) {
+    m.names.push_back(s.name);
+    m.species.push_back({s.diameter, s.mass, double(s.count) / n});
+    m.counts.push_back(uint32_t(s.count));
+  }
+  m.restitution = restitution_table(c);
+  return m;
+}
 
 theory::MixtureState mixture_state(const DsmcMixture& m, double volume_fraction) {
   theory::MixtureState s;

@@ -14,6 +14,7 @@
 
 #include "core/vec3.hpp"
 #include "dsmc/solver.hpp"
+#include "io/config.hpp"
 #include "theory/mixture.hpp"
 
 namespace grangas::dsmc {
@@ -27,6 +28,10 @@ struct DsmcMixture {
   bool empty() const { return species.empty(); }
   uint32_t size() const { return uint32_t(species.size()); }
 };
+
+// The mixture of a configuration's [[species]] and [[restitution_pairs]] (counts as
+// resolved by parse_config, e_st by io/config_species' restitution_table); empty without.
+DsmcMixture mixture_of(const Config& c);
 
 // The theory's state of the mixture at volume fraction nu.
 theory::MixtureState mixture_state(const DsmcMixture& m, double volume_fraction);

@@ -52,7 +52,7 @@ double plan_cooling_rate(const DsmcPlan& p, double t) {
 }
 
 DsmcPlan make_dsmc_plan(const Config& c) {
-  return make_dsmc_plan(c, DsmcMixture{});
+  return make_dsmc_plan(c, mixture_of(c));
 }
 
 namespace {

@@ -49,6 +49,7 @@ struct DsmcPlan {
 };
 
 const char* kernel_name(Kernel k);
+// The configuration's own mixture ([[species]], dsmc/mixture.hpp mixture_of), if any.
 DsmcPlan make_dsmc_plan(const Config& c);
 // The same for a mixture (an empty one: the plan above). Throws InputError for what the DSMC
 // cannot run (the Maxwell kernel with species; a mixture theory cannot describe).

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 
+#include "dsmc/plan.hpp"
 #include "dsmc/simulate.hpp"
 #include "io/atomic_file.hpp"
 #include "io/progress.hpp"
@@ -38,6 +39,7 @@ nlohmann::json flat_scalars(const nlohmann::json& summary) {
 int run_dsmc(const Config& config, const DsmcRunOptions& options) {
   namespace fs = std::filesystem;
   const fs::path dir = options.out_dir;
+  make_dsmc_plan(config);      // bad input (InputError) before anything is written
   const RunDirLock lock(dir);  // creates dir; one process per run directory
   const std::string config_text = to_toml(config);
   write_file_atomic(dir / "config.toml", config_text);

@@ -28,7 +28,7 @@ MeasureConfig velocity_only(const MeasureConfig& m) {
 }  // namespace
 
 DsmcResult simulate_dsmc(const Config& config, const Callbacks& cb) {
-  return simulate_dsmc_mixture(config, DsmcMixture{}, cb);
+  return simulate_dsmc_mixture(config, mixture_of(config), cb);
 }
 
 DsmcResult simulate_dsmc_mixture(const Config& config, const DsmcMixture& mixture,

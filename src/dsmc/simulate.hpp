@@ -43,10 +43,11 @@ struct Callbacks {
 
 // Runs the DSMC described by `config` (its [system], [forcing], [run], [measure] and [dsmc]
 // tables; [engine] and forcing.kick_interval / kicked / refine do not apply). Throws InputError
-// for a configuration DSMC cannot run.
+// for a configuration DSMC cannot run. A configuration with [[species]] runs as a mixture.
 DsmcResult simulate_dsmc(const Config& config, const Callbacks& callbacks = {});
-// The same for a mixture (an empty one: the call above). Its data sets record T_s and a2_s; the
-// Sampler's one-species measurements (f(c), a_k of the whole gas) are not taken.
+// The same for an explicit mixture (an empty one: the one-species gas, whatever the config). Its
+// data sets record T_s and a2_s; the Sampler's one-species measurements (f(c), a_k of the whole
+// gas) are not taken.
 DsmcResult simulate_dsmc_mixture(const Config& config, const DsmcMixture& mixture,
                                  const Callbacks& callbacks = {});
 

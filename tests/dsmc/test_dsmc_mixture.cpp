@@ -8,14 +8,19 @@
 #include <bit>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
+#include "core/errors.hpp"
 #include "dsmc/dsmc_mixture_runs.hpp"
 #include "dsmc/mixture.hpp"
+#include "dsmc/run_dsmc.hpp"
 #include "dsmc/simulate.hpp"
 #include "dsmc/solver.hpp"
 #include "engine/initial_state.hpp"
 #include "measure/blocking.hpp"
 #include "theory/mixture.hpp"
+#include "util/test_util.hpp"
 
 namespace grangas::dsmc {
 namespace {
@@ -228,6 +233,57 @@ TEST(DsmcMixture, HeatedRatioMatchesTheEnergyBalance) {
               r.theory);
   EXPECT_NEAR(r.value, r.theory, 3 * r.se + kTheoryAccuracy * r.theory);
   EXPECT_LT(r.se, 0.01);
+}
+
+}  // namespace
+}  // namespace grangas::dsmc
+
+namespace grangas::dsmc {
+namespace {
+
+// `grangas dsmc` of a configuration with [[species]] (run_dsmc, as the CLI and a sweep's DSMC
+// points call it): the species, counts and pair restitution reach the solver, summary.json has
+// the species block beside the theory, and a mixture the DSMC cannot run (the Maxwell kernel)
+// is refused before anything is written.
+TEST(DsmcMixture, RunTakesTheConfigsSpecies) {
+  const std::string text =
+      "[system]\nn_particles = 2000\nrestitution = 0.9\nvolume_fraction = 0.01\n"
+      "[run]\nequilibration = 10\ndata_sets = 8\ndata_set_interval = 5\n"
+      "[dsmc]\ntime_step = 0.1\n"
+      "[[species]]\nname = \"light\"\nfraction = 0.5\n"
+      "[[species]]\nname = \"heavy\"\nmass = 10.0\nfraction = 0.5\n"
+      "[[restitution_pairs]]\nspecies = [\"heavy\", \"heavy\"]\nrestitution = 0.7\n";
+  const Config c = parse_config(text);
+  const DsmcMixture mx = mixture_of(c);
+  ASSERT_EQ(mx.size(), 2u);
+  EXPECT_EQ(mx.restitution, (std::vector<double>{0.9, 0.9, 0.9, 0.7}));
+  const std::filesystem::path dir = testing_util::fresh_dir("dsmc_mixture_run");
+  DsmcRunOptions o;
+  o.out_dir = dir.string();
+  o.quiet = true;
+  ASSERT_EQ(run_dsmc(c, o), 0);
+  std::ifstream in(dir / "summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["species"].size(), 2u);
+  EXPECT_EQ(j["species"][1]["name"], "heavy");
+  EXPECT_EQ(j["species"][1]["count"], 1000);
+  EXPECT_EQ(j["species"][1]["mass"], 10.0);
+  theory::MixtureState st = mixture_state(mx, c.system.volume_fraction);
+  EXPECT_DOUBLE_EQ(j["species"][1]["temperature_ratio"]["theory"].get<double>(),
+                   theory::heated_temperature_ratios(st)[1]);
+  // The heavy species is colder under the equal random force: 8 data sets of 2000 grains put
+  // its T_s/T within a few per cent (theory 0.93).
+  EXPECT_LT(j["species"][1]["temperature_ratio"]["mean"].get<double>(), 0.99);
+  EXPECT_TRUE(j["theory"]["chi"].is_array());
+  std::filesystem::remove_all(dir);
+  // The Maxwell kernel takes one species: refused, nothing written.
+  Config m = c;
+  m.dsmc.kernel = "maxwell";
+  const std::filesystem::path bad = testing_util::fresh_dir("dsmc_mixture_bad");
+  o.out_dir = bad.string();
+  EXPECT_THROW(run_dsmc(m, o), InputError);
+  EXPECT_FALSE(std::filesystem::exists(bad / "config.toml"));
+  std::filesystem::remove_all(bad);
 }
 
 }  // namespace
