@@ -22,6 +22,7 @@ enum class Stream : uint32_t {
   ReplicaSeed = 6,   // run/replica.hpp: seeds of the replicas of a run
   DsmcNoise = 7,     // dsmc/noise.cpp: white-noise increments of the DSMC (Dsmc: its collisions)
   SamplePhase = 12,  // run/replica.cpp: phase of data set k within the kick cycle
+  SpeciesPlacement = 13,  // run/mixture.cpp: which particle ids get which species
   Test = 99,
 };
 

@@ -192,11 +192,26 @@ void resolve_system(const SystemGiven& g, SystemConfig& s, double sigma3) {
 
 // N and the box of system.initial come from the file. A config may repeat them (to_toml writes
 // the resolved values back) but a different value is refused by name.
-void resolve_initial(const SystemGiven& g, SystemConfig& s) {
-  const InitialState st = read_initial_state(s.initial);
+void resolve_initial(const SystemGiven& g, Config& c) {
+  SystemConfig& s = c.system;
+  RunSpecies run;
+  for (const SpeciesConfig& sp : c.species) {
+    run.name.push_back(sp.name);
+    run.diameter.push_back(sp.diameter);
+    run.mass.push_back(sp.mass);
+  }
+  const InitialState st = read_initial_state(s.initial, run);
+  if (!c.species.empty()) config_detail::resolve_initial_species(c, st.species);
   const int64_t n = static_cast<int64_t>(st.pos.size());
   const double l = st.box_length;
-  const double nu = static_cast<double>(n) * std::numbers::pi / (6.0 * l * l * l);
+  double sigma3 = 1;  // <sigma^3> of the file's species
+  if (!c.species.empty()) {
+    double sum = 0;
+    for (const SpeciesConfig& sp : c.species)
+      sum += static_cast<double>(sp.count) * sp.diameter * sp.diameter * sp.diameter;
+    sigma3 = sum / static_cast<double>(n);
+  }
+  const double nu = static_cast<double>(n) * std::numbers::pi * sigma3 / (6.0 * l * l * l);
   auto refuse = [&](const std::string& key, const std::string& value, const std::string& file) {
     throw InputError(fmt::format(
         "{} = {} disagrees with system.initial = \"{}\" ({}; N and the box come from the file: "
@@ -313,7 +328,7 @@ Config parse_document(std::string_view text, std::string_view source,
   if (c.system.initial.empty()) {
     resolve_system(sys, c.system, species.sigma3);
   } else {
-    resolve_initial(sys, c.system);
+    resolve_initial(sys, c);
   }
   config_detail::resolve_species(c);
   if (protocol_of(c) == Protocol::Cooling) check_cooling(c);

@@ -164,11 +164,18 @@ SpeciesTrio check_species(Config& c, std::optional<int64_t> n_given) {
   auto& sp = c.species;
   if (sp.empty()) return out;
   check_names(sp);
-  if (!c.system.initial.empty())
-    throw InputError(fmt::format(
-        "system.initial = \"{}\" with [[species]]: a saved state's species are not read; use "
-        "the lattice start (leave system.initial out)",
-        quote_value(c.system.initial)));
+  if (!c.system.initial.empty()) {
+    // The file gives every particle's species (io/initial_state_file.hpp): counts may repeat
+    // what it holds (the written config.toml does), fractions are not used.
+    check_size_ratio(sp);
+    for (size_t i = 0; i < sp.size(); ++i)
+      if (sp[i].fraction)
+        throw InputError(fmt::format(
+            "species[{}].fraction is given with system.initial = \"{}\": the file gives the "
+            "species of every particle (leave it out)",
+            i, quote_value(c.system.initial)));
+    return out;
+  }
   const bool counts = sp[0].count > 0;
   for (size_t i = 0; i < sp.size(); ++i) {
     const bool has_count = sp[i].count > 0, has_fraction = sp[i].fraction.has_value();
@@ -217,6 +224,24 @@ SpeciesTrio check_species(Config& c, std::optional<int64_t> n_given) {
     out.sigma3 = sigma3 / sum;
   }
   return out;
+}
+
+void resolve_initial_species(Config& c, const std::vector<uint8_t>& of_id) {
+  std::vector<int64_t> n(c.species.size(), 0);
+  for (uint8_t s : of_id) ++n[s];
+  for (size_t s = 0; s < c.species.size(); ++s) {
+    if (c.species[s].count > 0 && c.species[s].count != n[s])
+      throw InputError(fmt::format(
+          "species[{}].count = {} disagrees with system.initial = \"{}\" ({} particles of "
+          "species \"{}\"; the counts come from the file: leave it out)",
+          s, c.species[s].count, quote_value(c.system.initial), n[s], c.species[s].name));
+    if (n[s] == 0)
+      throw InputError(fmt::format(
+          "species[{}] (\"{}\") has no particle in system.initial = \"{}\": every species "
+          "needs one",
+          s, c.species[s].name, quote_value(c.system.initial)));
+    c.species[s].count = n[s];
+  }
 }
 
 void resolve_species(Config& c) {

@@ -36,6 +36,9 @@ SpeciesTrio check_species(Config& c, std::optional<int64_t> n_given);
 // and the box must be at least kMinBoxLength largest diameters.
 void resolve_species(Config& c);
 
+// With system.initial: each species' count is the file's (a given count must agree).
+void resolve_initial_species(Config& c, const std::vector<uint8_t>& of_id);
+
 }  // namespace config_detail
 
 }  // namespace grangas

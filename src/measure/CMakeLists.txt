@@ -16,6 +16,7 @@ add_library(grangas_measure
   sampler_summary.cpp
   sampler_results.cpp
   sampler_state.cpp
+  species_sampling.cpp
   cooling_observables.cpp
   fourier_modes.cpp
   blocking.cpp

@@ -9,8 +9,8 @@
 
 namespace grangas::measure {
 
-Sampler::Sampler(const MeasureParams& cfg, double box_length)
-    : cfg_(cfg), l_(box_length), bins_(cfg.speed_bin, cfg.speed_max) {
+Sampler::Sampler(const MeasureParams& cfg, double box_length, SpeciesSpec species)
+    : cfg_(cfg), l_(box_length), bins_(cfg.speed_bin, cfg.speed_max), species_(std::move(species)) {
   if (!(box_length > 0)) throw std::invalid_argument("sampler: box_length must be > 0");
   if (cfg.sonine_order < 1)
     throw std::invalid_argument("sampler: measure.sonine_order must be >= 1");
@@ -36,6 +36,11 @@ void Sampler::add(const Snapshot& snap, std::vector<Vec3>* pec) {
   if (snap.vel.empty()) throw std::invalid_argument("sampler: snapshot without particles");
   if (snap.box_length > 0 && std::abs(snap.box_length - l_) > 1e-9 * l_)
     throw std::invalid_argument("sampler: snapshot box_length differs from the sampler's");
+  if (!species_.empty()) {
+    const SpeciesRow row = species_row(snap, species_, bins_);
+    species_values_.add(row.values);
+    species_f_.add(row.f);
+  }
   const ThermalState th = thermal_state(snap.vel);
   {  // c2 is released before the correlation pass, the peak of a run's memory
     const std::vector<double> c2 = scaled_speeds_squared(snap.vel, th);

@@ -17,6 +17,7 @@
 #include "measure/fits.hpp"
 #include "measure/measure_params.hpp"
 #include "measure/result_set.hpp"
+#include "measure/species_sampling.hpp"
 #include "measure/speed_distribution.hpp"
 #include "measure/stats.hpp"
 #include "measure/tail_fit.hpp"
@@ -31,7 +32,9 @@ inline constexpr double kA1Threshold = 1e-4;
 
 class Sampler {
  public:
-  Sampler(const MeasureParams& cfg, double box_length);
+  // species: a mixture's names and masses; each data set then also gives T_s, T_s/T, a_1..a_3
+  // and f_s(c) of every species in its own thermal units (measure/species_sampling.hpp).
+  Sampler(const MeasureParams& cfg, double box_length, SpeciesSpec species = {});
   ~Sampler();
   Sampler(Sampler&&) noexcept;
 
@@ -67,6 +70,10 @@ class Sampler {
   const SpeedBins& speed_bins() const { return bins_; }
   const std::vector<double>& pooled_counts() const { return pooled_counts_; }
   const CorrelationPass* correlation_pass() const { return corr_.get(); }
+  const SpeciesSpec& species() const { return species_; }
+  // Rows [s * kSpeciesValues + SpeciesValue] and [s * bins + k] (empty without species).
+  const CurveStats& species_values() const { return species_values_; }
+  const CurveStats& species_f() const { return species_f_; }
 
   // Fits of the accumulated data (recomputed on each call).
   TailFit tail_fit() const;
@@ -83,6 +90,7 @@ class Sampler {
  private:
   // pec: where the peculiar velocities go (&snap.vel itself, or nullptr: a vector of its own).
   void add(const Snapshot& snap, std::vector<Vec3>* pec);
+  void add_species_results(ResultSet& rs) const;  // sampler_results.cpp
   MeasureParams cfg_;
   double l_;
   SpeedBins bins_;
@@ -91,6 +99,8 @@ class Sampler {
   CurveStats par_, gr_, pre_, post_, pre_fraction_, contact_set_;
   std::vector<double> pooled_counts_;
   double pooled_total_ = 0;
+  SpeciesSpec species_;
+  CurveStats species_values_, species_f_;
 };
 
 }  // namespace grangas::measure

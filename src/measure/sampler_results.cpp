@@ -13,9 +13,49 @@ ResultCurve curve(const std::string& group, const std::string& name, const std::
 
 }  // namespace
 
+namespace {
+
+// Entries [first, first + count) of every row of s, as a curve of their own.
+CurveStats slice(const CurveStats& s, std::size_t first, std::size_t count) {
+  CurveStats out;
+  for (const auto& row : s.per_set())
+    out.add(std::vector<double>(row.begin() + std::ptrdiff_t(first),
+                                row.begin() + std::ptrdiff_t(first + count)));
+  return out;
+}
+
+}  // namespace
+
+// A mixture's group species/NAME per species: T_s, T_s / T, a_1..a_3 per data set and f_s(c).
+void Sampler::add_species_results(ResultSet& rs) const {
+  const char* names[kSpeciesValues] = {"temperature", "temperature_ratio", "a1", "a2", "a3"};
+  const Meta metas[kSpeciesValues] = {
+      {"species temperature T_s = m_s <|v - u|^2>_s / 3, u the centre-of-mass velocity",
+       "m (sigma/time)^2", "Eq. 6 per species"},
+      {"T_s / T, T = sum_s x_s T_s", "1", ""},
+      {"a_1 of the species in its own thermal units c^2 = m_s |v - u|^2 / (2 T_s)", "1", "Eq. 20"},
+      {"a_2 of the species in its own thermal units", "1", "Eq. 20"},
+      {"a_3 of the species in its own thermal units", "1", "Eq. 20"}};
+  for (std::size_t s = 0; s < species_.size(); ++s) {
+    const std::string group = "species/" + species_.names[s];
+    for (int v = 0; v < kSpeciesValues; ++v)
+      rs.curves.push_back(curve(group, names[v], "",
+                                slice(species_values_, s * kSpeciesValues + std::size_t(v), 1),
+                                metas[v]));
+    rs.axes.push_back({group,
+                       "c",
+                       bins_.centres(),
+                       {"bin centre of c = sqrt(m_s / (2 T_s)) |v - u|", "1", "Eq. 5-6"}});
+    rs.curves.push_back(curve(
+        group, "f", "c", slice(species_f_, s * bins_.n, bins_.n),
+        {"speed distribution f_s(c) of the species, int f dc = 1", "1", "Eq. 22 per species"}));
+  }
+}
+
 ResultSet Sampler::results() const {
   ResultSet rs;
   rs.summary = summary_json();
+  if (!species_.empty()) add_species_results(rs);
   const std::string eq6 = "Eq. 6";
   rs.curves.push_back(
       curve("data_sets", "time", "", time_, {"time of the data set", "sigma sqrt(m/T0)", ""}));

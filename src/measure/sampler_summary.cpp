@@ -29,6 +29,19 @@ nlohmann::json Sampler::summary_json() const {
   nlohmann::json j;
   const int K = cfg_.sonine_order;
   j["data_sets"] = data_sets();
+  if (!species_.empty()) {
+    // Per species, in its own thermal units: T_s, T_s / T (T = sum x_s T_s), a_1..a_3 (Eq. 20).
+    nlohmann::json& sp = j["species"] = nlohmann::json::object();
+    for (std::size_t s = 0; s < species_.size(); ++s) {
+      const std::size_t b = s * kSpeciesValues;
+      sp[species_.names[s]] = {{"mass", species_.mass[s]},
+                               {"temperature", mean_std(species_values_, b + kSpeciesT)},
+                               {"temperature_ratio", mean_std(species_values_, b + kSpeciesRatio)},
+                               {"a1", mean_std(species_values_, b + kSpeciesA1)},
+                               {"a2", mean_std(species_values_, b + kSpeciesA2)},
+                               {"a3", mean_std(species_values_, b + kSpeciesA3)}};
+    }
+  }
   j["temperature"] = mean_std(temperature_, 0);
   j["sonine"] = coefficients(son_orth_, K);            // Eq. 20, sample mean over particles
   j["sonine_recursion"] = coefficients(son_rec_, K);   // Eq. 21 / B5

@@ -73,6 +73,8 @@ ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedChec
 
   if (st.phase == ReplicaPhase::Equilibrating) {
     EngineParams ep = cooling_params(plan, config, plan.temperature, 1.0);
+    // Elastic for every pair of a mixture too.
+    if (!ep.mixture.empty()) ep.mixture.restitution.assign(ep.mixture.restitution.size(), 1.0);
     ep.threads = job.engine_threads;
     std::optional<StartState> start;
     if (!resume) start = start_state(config, plan, st.seed);
@@ -82,7 +84,8 @@ ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedChec
       st.vel = std::move(start->vel);
     } else {
       // The usual equilibrated start: elastic dynamics from the lattice (no forcing, e = 1).
-      Engine el = resume ? Engine(ep, st.engine_state) : Engine(ep, start->pos, start->vel);
+      Engine el = resume ? Engine(ep, st.engine_state)
+                         : Engine(ep, start->pos, start->vel, 0, 0, start->species);
       start.reset();
       if (resume) el.restore_stats(st.stats);
       while (!el.advance_to(plan.equilibration_time, interrupt))
@@ -98,8 +101,9 @@ ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedChec
   const theory::HaffLaw haff = theory::haff_law(e, plan.volume_fraction, prog.t_start, a2_theory);
   EngineParams ep = cooling_params(plan, config, prog.t_start, e);
   ep.threads = job.engine_threads;
-  Engine eng = st.phase == ReplicaPhase::Measuring ? Engine(ep, st.engine_state)
-                                                   : Engine(ep, st.pos, st.vel, 0.0);
+  Engine eng = st.phase == ReplicaPhase::Measuring
+                   ? Engine(ep, st.engine_state)
+                   : Engine(ep, st.pos, st.vel, 0.0, 0, start_species(config, st.seed));
   if (st.phase == ReplicaPhase::Measuring) {
     eng.restore_stats(st.stats);
   } else {

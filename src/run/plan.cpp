@@ -5,11 +5,47 @@
 #include <cmath>
 
 #include "core/errors.hpp"
+#include "io/config_species.hpp"
+#include "run/mixture.hpp"
 #include "run/plan_checks.hpp"
 #include "theory/enskog.hpp"
 #include "theory/sonine_theory.hpp"
 
 namespace grangas {
+
+namespace {
+
+// A mixture's tau and F from theory/mixture (Maxwellian approximation, BMCSL chi_st): the
+// species at T_s = gamma_s T with gamma_s of the steady balance (heated), of the homogeneous
+// cooling state, or 1 (elastic); tau = 1 / sum_s x_s sum_t nu_st, and F of the balance.
+// Refining F during equilibration (T proportional to F^(2/3) as for one species, since every
+// rate scales as sqrt(T)) corrects what the approximation misses.
+void mixture_plan(const Config& c, RunPlan& p) {
+  const theory::MixtureState m = mixture_state(c);
+  const bool dissipates = dissipative(c);
+  if (p.forced && c.forcing.strength) {
+    p.strength = *c.forcing.strength;
+    if (dissipates && p.strength > 0) p.temperature = theory::heated_temperature(m, p.strength);
+  } else if (p.forced) {
+    p.strength = dissipates ? theory::heated_strength(m, p.temperature) : 0.0;
+    p.refine = c.forcing.refine && dissipates;
+  }
+  const size_t k = m.species.size();
+  p.temperature_ratios.assign(k, 1.0);
+  if (dissipates && p.forced && p.strength > 0)
+    p.temperature_ratios = theory::heated_temperature_ratios(m);
+  else if (dissipates && !p.forced)
+    p.temperature_ratios = theory::cooling_temperature_ratios(m);
+  std::vector<double> ts(k);
+  for (size_t s = 0; s < k; ++s) ts[s] = p.temperature_ratios[s] * p.temperature;
+  const std::vector<double> nu = theory::collision_frequencies(m, ts);
+  double rate = 0;
+  for (size_t s = 0; s < k; ++s)
+    for (size_t t = 0; t < k; ++t) rate += m.species[s].fraction * nu[s * k + t];
+  p.collision_time = 1.0 / rate;
+}
+
+}  // namespace
 
 RunPlan make_plan(const Config& c) {
   check_config_numbers(c);  // run/plan_checks.hpp: what the engine can compute at all
@@ -22,7 +58,11 @@ RunPlan make_plan(const Config& c) {
   p.a2_hs = theory::a2_hs(3, e);
   p.forced = c.forcing.kind == "white_noise";
   p.temperature = c.forcing.temperature;
-  if (p.forced && c.forcing.strength) {
+  const bool mixture = !unit_species(c);
+  if (mixture) {
+    p.a2_hs = 0;  // the Maxwellian approximation of theory/mixture
+    mixture_plan(c, p);
+  } else if (p.forced && c.forcing.strength) {
     p.strength = *c.forcing.strength;
     if (e < 1 && p.strength > 0)
       p.temperature = theory::temperature_from_strength(e, nu, p.strength, p.a2_hs);
@@ -34,10 +74,11 @@ RunPlan make_plan(const Config& c) {
   if (p.forced && p.strength == 0) {
     p.forced = false;
     p.note =
-        e == 1 ? "elastic gas: no dissipation to balance, so the white-noise forcing is off (F = 0)"
-               : "forcing.strength = 0: no forcing";
+        !dissipative(c)
+            ? "elastic gas: no dissipation to balance, so the white-noise forcing is off (F = 0)"
+            : "forcing.strength = 0: no forcing";
   }
-  p.collision_time = theory::mean_collision_time(nu, p.temperature, p.a2_hs);
+  if (!mixture) p.collision_time = theory::mean_collision_time(nu, p.temperature, p.a2_hs);
   p.kicked = uint32_t(c.forcing.kicked);
   p.mean_kick_interval = c.forcing.kick_interval * p.collision_time;
   p.kick_interval = p.mean_kick_interval * p.kicked / p.n;
@@ -66,6 +107,7 @@ EngineParams engine_params(const RunPlan& plan, const Config& c) {
     e.reorder_collisions = uint64_t(plan.n);
   if (plan.forced)
     e.forcing = WhiteNoiseParams{plan.strength, plan.kick_interval, plan.kicked, c.run.seed};
+  e.mixture = engine_mixture(c);  // empty without [[species]]
   return e;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "engine/engine.hpp"
 #include "io/config.hpp"
@@ -23,6 +24,10 @@ struct RunPlan {
   uint32_t kicked = 0;         // N_k
   double equilibration_time = 0, data_set_interval = 0;
   std::string note;            // e.g. why forcing was switched off
+  // A mixture ([[species]] other than unit spheres with one e): the theory's T_s / T of the
+  // plan's protocol (theory/mixture.hpp: heated balance, free cooling, or 1 when elastic),
+  // from which tau and F are computed. Empty otherwise.
+  std::vector<double> temperature_ratios;
 };
 
 RunPlan make_plan(const Config& c);

@@ -13,9 +13,11 @@
 #include "core/errors.hpp"
 #include "io/config_checks.hpp"
 #include "io/config_schema.hpp"
-#include "io/protocol.hpp"
+#include "io/config_species.hpp"
 #include "io/initial_state_file.hpp"
+#include "io/protocol.hpp"
 #include "run/memory_estimate.hpp"
+#include "run/mixture.hpp"
 #include "run/plan.hpp"
 #include "theory/enskog.hpp"
 #include "theory/sonine_theory.hpp"
@@ -136,11 +138,6 @@ void check_clock(const Config& c) {
 }  // namespace
 
 void check_config_numbers(const Config& c) {
-  if (!c.species.empty())
-    throw InputError(fmt::format(
-        "[[species]] ({} species): the configuration is read and checked, but the "
-        "event-driven run does not take a mixture yet",
-        c.species.size()));
   check_dilution(c);
   check_kick_interval(c);
   check_strength(c);
@@ -176,26 +173,30 @@ namespace {
 // dissipation (forcing at e < 1), and nothing may heat a gas that cannot dissipate (e = 1).
 void check_steady(const Config& c, const RunPlan& p) {
   if (protocol_of(c) != Protocol::Steady) return;
-  const double e = c.system.restitution;
-  if (e < 1 && c.forcing.kind == "none")
+  // A mixture dissipates when some pair of species has e_st < 1.
+  const bool dissipates = dissipative(c);
+  const std::string e = c.species.empty() ? fmt::format("system.restitution = {}",
+                                                        format_number(c.system.restitution))
+                                          : std::string("the [[species]] pairs' restitutions");
+  if (dissipates && c.forcing.kind == "none")
     throw InputError(fmt::format(
-        "forcing.kind = \"none\" with system.restitution = {} < 1 and run.protocol = "
+        "forcing.kind = \"none\" with {} < 1 and run.protocol = "
         "\"steady\": nothing balances the dissipation, the gas cools and no steady state "
         "exists; use run.protocol = \"cooling\", forcing.kind = \"white_noise\" or "
         "system.restitution = 1",
-        format_number(e)));
-  if (e < 1 && !p.forced)
+        e));
+  if (dissipates && !p.forced)
     throw InputError(fmt::format(
-        "forcing.strength = 0 with system.restitution = {} < 1 and run.protocol = \"steady\": "
+        "forcing.strength = 0 with {} < 1 and run.protocol = \"steady\": "
         "nothing balances the dissipation and no steady state exists; give forcing.strength "
         "> 0 (or leave it out to use forcing.temperature), or use run.protocol = \"cooling\"",
-        format_number(e)));
-  if (e == 1 && p.forced)
+        e));
+  if (!dissipates && p.forced)
     throw InputError(fmt::format(
-        "forcing.strength = {} > 0 with system.restitution = 1 and run.protocol = \"steady\": "
+        "forcing.strength = {} > 0 with {} = 1 and run.protocol = \"steady\": "
         "nothing dissipates the injected energy, T grows without bound and no steady state "
         "exists; leave forcing.strength out (an elastic gas needs no forcing) or set it to 0",
-        format_number(p.strength)));
+        format_number(p.strength), c.species.empty() ? "system.restitution" : e));
 }
 
 // The collapse detector (run/plan.cpp's collapse_window: 2^20 collisions within 1e-6 of
@@ -205,7 +206,7 @@ void check_steady(const Config& c, const RunPlan& p) {
 // infinite kinetic energy and a run that never ended.
 void check_initial_speeds(const Config& c, const RunPlan& p) {
   if (c.system.initial.empty()) return;
-  const InitialState s = read_initial_state(c.system.initial);
+  const InitialState s = read_initial_state(c.system.initial, run_species(c));
   const double limit = kMaxInitialSpeed * std::sqrt(p.temperature);
   for (size_t i = 0; i < s.vel.size(); ++i) {
     const double v = std::hypot(s.vel[i].x, s.vel[i].y, s.vel[i].z);  // no overflow
@@ -232,8 +233,21 @@ void check_memory(const Config& c, const RunPlan& p, const RunCheckOptions& o) {
 
 }  // namespace
 
+// The lattice start (engine/initial_state.hpp) places every sphere on one fcc lattice, which
+// must hold the largest: nu <= 0.74 <sigma^3> / sigma_max^3 (about; the lattice's own test is
+// run/mixture.hpp's lattice_start_fits).
+void check_lattice_start(const Config& c) {
+  if (c.species.empty() || !c.system.initial.empty() || lattice_start_fits(c)) return;
+  throw InputError(fmt::format(
+      "system.volume_fraction = {} is above what the lattice start holds for these species "
+      "(about 0.74 <sigma^3> / sigma_max^3 = {:.4g}: every sphere sits on one fcc lattice "
+      "spaced for the largest); lower it or the largest species' share",
+      format_number(c.system.volume_fraction), lattice_start_limit(c)));
+}
+
 void check_run(const Config& c, const RunPlan& p, const RunCheckOptions& options) {
   check_steady(c, p);
+  check_lattice_start(c);
   check_initial_speeds(c, p);
   if (options.memory) check_memory(c, p, options);
 }

@@ -9,6 +9,8 @@
 #include "io/results_h5.hpp"
 #include "measure/blocking.hpp"
 #include "measure/sampler.hpp"
+#include "run/mixture.hpp"
+#include "run/species_summary.hpp"
 #include "run/summary.hpp"
 #include "run/thermo_results.hpp"
 
@@ -99,7 +101,7 @@ PoolOutcome pool_replicas(const Config& config, const RunPlan& plan,
       exit_code = r.exit_code;
     }
   }
-  measure::Sampler sampler(config.measure, plan.box_length);
+  measure::Sampler sampler(config.measure, plan.box_length, species_spec(config));
   sampler.restore(pooled);
   const EquilibrationResult eq = pooled_eq(reps);
   SummaryInputs in{config, plan, eq, sets, start, end, measured, wall, failure};
@@ -115,6 +117,7 @@ PoolOutcome pool_replicas(const Config& config, const RunPlan& plan,
     for (const auto& [key, value] : measured_json.items())
       if (!summary.contains(key)) summary[key] = value;
   }
+  add_species_summary(summary, config, plan, plan.forced ? eq.strength : 0.0);
   for (const std::string& w : measure::blocking_warnings(summary)) summary["warnings"].push_back(w);
   for (const auto& w : summary["warnings"]) log(w.get<std::string>());
   if (sampler.data_sets() > 0) {

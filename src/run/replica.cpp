@@ -12,6 +12,7 @@
 #include "io/final_state.hpp"
 #include "io/trajectory_output.hpp"
 #include "measure/sampler.hpp"
+#include "run/mixture.hpp"
 #include "run/replica_session.hpp"
 #include "run/start_state.hpp"
 
@@ -52,7 +53,7 @@ EngineParams replica_engine_params(const RunPlan& plan, const Config& config, ui
 Engine fresh_replica_engine(const EngineParams& ep, const Config& config, const RunPlan& plan,
                             uint64_t seed) {
   const StartState start = start_state(config, plan, seed);  // freed before the run goes on
-  return Engine(ep, start.pos, start.vel);
+  return Engine(ep, start.pos, start.vel, 0, 0, start.species);
 }
 
 ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> resume) {
@@ -70,7 +71,7 @@ ReplicaState run_replica(const ReplicaJob& job, std::optional<LoadedCheckpoint> 
   std::string().swap(st.engine_state);  // the engine holds the state now; checkpoints stream it
   std::vector<Vec3>().swap(st.pos);
   std::vector<Vec3>().swap(st.vel);
-  measure::Sampler sampler(job.config.measure, plan.box_length);
+  measure::Sampler sampler(job.config.measure, plan.box_length, species_spec(job.config));
   if (resume) sampler.restore(st.sampler);
   // output.snapshots: every data set's positions and velocities (io/trajectory_output.hpp);
   // a resumed replica continues its .part files after the checkpointed data sets.

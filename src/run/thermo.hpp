@@ -17,12 +17,12 @@ struct Thermo {
   double collision_frequency = 0;  // collisions per particle per unit time
   double pressure = 0;             // Z = p / (n T), T the interval average
   double injected_rate = 0, dissipated_rate = 0;  // energy per particle per unit time
-  double momentum = 0;             // |total momentum| at the data-set time
-  double time = 0;                 // the data-set time (off the kick phase, docs/measurements.md)
+  double momentum = 0;                            // |total momentum| at the data-set time
+  double time = 0;  // the data-set time (off the kick phase, docs/measurements.md)
   // Collisions with g_n >= kFastSpeed sqrt(T) only: the frequency that does not count the
   // near-collapse recollisions that transfer almost nothing (docs/collapse.md).
   double collision_frequency_fast = 0;
-  double guarded_fraction = 0, tc_fraction = 0;  // of the interval's collisions
+  double guarded_fraction = 0, tc_fraction = 0;     // of the interval's collisions
   std::array<double, kSpeedBins> approach_speed{};  // the interval's collisions per decade of g_n
 };
 
@@ -40,10 +40,25 @@ inline double temperature_of(const std::vector<Vec3>& vel) {
   return s / (3.0 * vel.size());
 }
 
+// A mixture's T = sum_i m_i |v_i - u|^2 / (3N), u the centre-of-mass velocity (T = sum x_s T_s).
+inline double mixture_temperature_of(const Snapshot& snap) {
+  Vec3 p{0, 0, 0};
+  double m = 0;
+  for (std::size_t i = 0; i < snap.vel.size(); ++i) {
+    p += snap.species_mass[snap.species[i]] * snap.vel[i];
+    m += snap.species_mass[snap.species[i]];
+  }
+  const Vec3 u = (1.0 / m) * p;
+  double s = 0;
+  for (std::size_t i = 0; i < snap.vel.size(); ++i)
+    s += snap.species_mass[snap.species[i]] * norm2(snap.vel[i] - u);
+  return s / (3.0 * snap.vel.size());
+}
+
 inline Thermo thermo_between(const EngineStats& a, const EngineStats& b, double dt, uint32_t n,
                              const Snapshot& snap, const Vec3& momentum) {
   Thermo t;
-  t.temperature = temperature_of(snap.vel);
+  t.temperature = snap.has_species() ? mixture_temperature_of(snap) : temperature_of(snap.vel);
   const double kint = b.ke_integral - a.ke_integral;
   t.mean_temperature = 2.0 * kint / (3.0 * n * dt);
   t.collision_frequency = 2.0 * double(b.collisions - a.collisions) / (n * dt);
