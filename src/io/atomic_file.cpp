@@ -127,7 +127,9 @@ void fsync_path(const std::filesystem::path& p, bool directory) {
   const int rc = ::fsync(fd);
   const int err = errno;
   ::close(fd);
-  if (rc != 0) throw std::system_error(err, std::generic_category(), "fsync " + p.string());
+  // fsync reports a write-back that met a full disk (ENOSPC, EDQUOT) too: the same
+  // NoSpaceError as a write, so a sweep keeps the point pending instead of failed.
+  if (rc != 0) fail(err, p, "fsync");
 }
 
 bool is_atomic_temporary(std::string_view name) {

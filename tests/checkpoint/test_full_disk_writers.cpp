@@ -17,6 +17,7 @@
 
 #include "checkpoint/process_util.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "io/final_state.hpp"
 #include "io/h5_file.hpp"
 #include "io/h5md.hpp"
@@ -157,6 +158,19 @@ TEST_F(FullDiskWriters, HdfWritersLeaveNothingOpen) {
   ASSERT_GT(written, 0u);
   EXPECT_EQ(H5mdReader(dir_ / "trajectory.h5.part").frames(), written);
   EXPECT_EQ(h5::open_objects(), 0);
+}
+
+// A disk whose space runs out at write-back: the atomic write's fsync fails with ENOSPC, which
+// is the same NoSpaceError as a failed write (a sweep keeps such a point pending and retries
+// it), the target is left as it was and no temporary stays.
+TEST_F(FullDiskWriters, AFullDiskMetAtFsyncIsNoSpaceError) {
+  write_file_atomic(dir_ / "kept.txt", "before");
+  ::setenv("GRANGAS_TEST_FULL_DISK", (dir_.string() + ":fsync").c_str(), 1);
+  EXPECT_THROW(write_file_atomic(dir_ / "kept.txt", "after"), NoSpaceError);
+  ::unsetenv("GRANGAS_TEST_FULL_DISK");
+  EXPECT_EQ(slurp(dir_ / "kept.txt"), "before");
+  for (const auto& entry : fs::directory_iterator(dir_))
+    EXPECT_FALSE(is_atomic_temporary(entry.path().filename().string())) << entry.path();
 }
 
 const char* kSweep = R"(

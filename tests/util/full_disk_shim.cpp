@@ -8,6 +8,8 @@
 // paths. Bytes count once they lie past the end of what the file already had (its size when
 // first written, or what fallocate reserved), so a write inside a reservation always succeeds,
 // as on a real disk. Removing a file frees nothing: every file on this disk adds up.
+// "PATTERN:fsync" is a disk whose space runs out at write-back (delayed allocation, NFS, thin
+// provisioning): writes succeed and fsync / fdatasync of those files fail with ENOSPC.
 // A tmpfs of a given size (tests/checkpoint/test_full_disk.cpp, as root) checks the kernel's own.
 #include <dlfcn.h>
 #include <fcntl.h>
@@ -33,6 +35,7 @@ struct Disk {
   char env[600] = {};
   char pattern[512] = {};
   long long free = -1;
+  bool fsync_fails = false;
 };
 
 const Disk& disk() {
@@ -47,7 +50,8 @@ const Disk& disk() {
   const char* colon = std::strrchr(env, ':');
   if (!colon || size_t(colon - env) >= sizeof d.pattern) return d;
   std::memcpy(d.pattern, env, size_t(colon - env));
-  d.free = std::atoll(colon + 1);
+  d.fsync_fails = std::strcmp(colon + 1, "fsync") == 0;
+  d.free = d.fsync_fails ? (1LL << 62) : std::atoll(colon + 1);
   return d;
 }
 
@@ -131,6 +135,24 @@ int fallocate64(int fd, int mode, off_t offset, off_t len) {
   static auto next = real<int (*)(int, int, off_t, off_t)>("fallocate64");
   if (!(mode & FALLOC_FL_PUNCH_HOLE) && !take(fd, (long long)offset + (long long)len)) return -1;
   return next(fd, mode, offset, len);
+}
+
+int fsync(int fd) {
+  static auto next = real<int (*)(int)>("fsync");
+  if (disk().fsync_fails && on_disk(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return next(fd);
+}
+
+int fdatasync(int fd) {
+  static auto next = real<int (*)(int)>("fdatasync");
+  if (disk().fsync_fails && on_disk(fd)) {
+    errno = ENOSPC;
+    return -1;
+  }
+  return next(fd);
 }
 
 int close(int fd) {
