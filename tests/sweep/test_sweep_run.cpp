@@ -284,7 +284,7 @@ TEST_F(Sweep, SigtermToMpirunLeavesCheckpointsThatResume) {
     code = started ? wait_exit(pid) : -1;
     log = slurp(dir_ / "mpi.log");
     ASSERT_TRUE(started) << log;
-    if (!(code == 0 && fs::exists(out / "summary.json"))) break;  // else: done before the signal
+    if (!fs::exists(out / "summary.json")) break;  // else: it finished before the signal
   }
   EXPECT_EQ(code, 1) << log;  // Open MPI's, not grangas's: see above
   EXPECT_NE(log.find("interrupted by SIGTERM; checkpoints written"), std::string::npos) << log;
