@@ -25,11 +25,12 @@ add_link_options(-fsanitize=address,undefined)
 add_library(fuzz_parsers STATIC
   ${SRC}/io/config.cpp ${SRC}/io/config_checks.cpp ${SRC}/io/config_json.cpp
   ${SRC}/io/config_reader.cpp ${SRC}/io/config_schema.cpp ${SRC}/io/config_tables.cpp
-  ${SRC}/io/config_toml.cpp
+  ${SRC}/io/config_toml.cpp ${SRC}/io/config_species.cpp
   ${SRC}/io/atomic_file.cpp ${SRC}/run/checkpoint.cpp
   # system.initial: the config reader takes N and the box from an H5MD / extended-XYZ file
   ${SRC}/io/initial_state_file.cpp ${SRC}/io/h5md_reader.cpp ${SRC}/io/h5_file.cpp
-  ${SRC}/io/h5_ids.cpp ${SRC}/io/error_text.cpp ${SRC}/io/particle_check.cpp)
+  ${SRC}/io/h5_ids.cpp ${SRC}/io/error_text.cpp ${SRC}/io/particle_check.cpp
+  ${SRC}/io/initial_species.cpp)
 target_compile_options(fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(fuzz_parsers PUBLIC ${SRC} PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(fuzz_parsers PUBLIC tomlplusplus::tomlplusplus fmt::fmt
@@ -44,7 +45,7 @@ add_library(fuzz_checks STATIC ${CHECK_SRC} ${SRC}/run/plan.cpp ${SRC}/run/repli
                                ${SRC}/run/plan_checks.cpp ${SRC}/run/memory_estimate.cpp
                                ${SRC}/sweep/sweep_spec.cpp
                                ${SRC}/run/checkpoint_checks_counters.cpp
-                               ${SRC}/run/start_state.cpp)
+                               ${SRC}/run/start_state.cpp ${SRC}/run/mixture.cpp)
 target_compile_options(fuzz_checks PRIVATE -fsanitize=fuzzer-no-link)
 target_include_directories(fuzz_checks PRIVATE ${HDF5_C_INCLUDE_DIRS})
 target_link_libraries(fuzz_checks PUBLIC fuzz_parsers grangas::fftw3_threads PkgConfig::FFTW3

@@ -19,6 +19,7 @@
 #include "io/results_h5.hpp"
 #include "io/run_dir_lock.hpp"
 #include "measure/sampler.hpp"
+#include "run/mixture.hpp"
 #include "run/replica.hpp"
 #include "run/summary.hpp"
 
@@ -158,7 +159,7 @@ AnalyzeResult analyze_run(const fs::path& dir, const AnalyzeOptions& options) {
   if (result.frames == 0)
     throw InputError(fmt::format("the trajectories of '{}' hold no frames", dir.string()));
 
-  measure::Sampler sampler(config.measure, config.system.box_length);
+  measure::Sampler sampler(config.measure, config.system.box_length, species_spec(config));
   Progress bar("analyze", double(result.frames), config.output.progress_seconds, options.quiet);
   std::size_t done = 0;
   for (std::size_t t = 0; t < readers.size(); ++t) {
@@ -171,8 +172,13 @@ AnalyzeResult analyze_run(const fs::path& dir, const AnalyzeOptions& options) {
       }
       // The checks of system.initial (io/particle_check.hpp), on every frame: a damaged frame
       // is refused, never measured. Frames hold the engine's wrapped positions.
-      if (const auto problem =
-              particle_problem(frame.pos, frame.vel, frame.box_length, {.wrap = false}, &frame.id))
+      // A mixture's pairs touch at sigma_ij: each particle's radius from the frame's species.
+      std::vector<double> radius;
+      if (frame.has_species())
+        for (uint8_t sp : frame.species) radius.push_back(0.5 * frame.species_diameter.at(sp));
+      if (const auto problem = particle_problem(
+              frame.pos, frame.vel, frame.box_length,
+              {.wrap = false, .radius = radius.empty() ? nullptr : &radius}, &frame.id))
         throw InputError(
             fmt::format("trajectory '{}' frame {}: {}", trajs[t].string(), k, *problem));
       sampler.add(std::move(frame));

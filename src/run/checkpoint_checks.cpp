@@ -12,6 +12,7 @@
 #include "io/error_text.hpp"
 #include "io/particle_check.hpp"
 #include "measure/sampler.hpp"
+#include "run/mixture.hpp"
 #include "run/replica.hpp"
 
 namespace grangas {
@@ -112,16 +113,35 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
       refuse("a data-set record is not finite");
 
   // Particles: the shared check (finite, inside the box [0, L), no overlaps); the engine keeps
-  // pairs at >= 1 - 1e-9 (round-off of the contact times), 1e-6 is a margin.
+  // pairs at >= sigma_ij (1 - 1e-9) (round-off of the contact times), 1e-6 is a margin. A
+  // mixture's pairs touch at sigma_ij = (sigma_i + sigma_j) / 2: the species of each particle
+  // are those its engine state holds (decoded once more below, where it must match).
+  std::vector<double> radius;
+  if (!config.species.empty() && !s.engine_state.empty()) {
+    Config rc = config;
+    rc.run.seed = s.seed;
+    try {
+      const Snapshot snap = Engine(engine_params(plan, rc), s.engine_state).snapshot();
+      if (snap.has_species() && snap.id.size() == s.pos.size()) {
+        radius.assign(s.pos.size(), 0.5);
+        for (size_t k = 0; k < snap.id.size(); ++k)
+          if (snap.id[k] < radius.size())
+            radius[snap.id[k]] = 0.5 * snap.species_diameter[snap.species[k]];
+      }
+    } catch (const std::invalid_argument& e) {
+      refuse(quote(e.what()));
+    }
+  }
   std::vector<Vec3> pos = s.pos;
-  if (const auto problem =
-          particle_problem(pos, s.vel, plan.box_length, {.wrap = false, .min_distance = 1 - 1e-6}))
+  if (const auto problem = particle_problem(
+          pos, s.vel, plan.box_length,
+          {.wrap = false, .min_distance = 1 - 1e-6, .radius = radius.empty() ? nullptr : &radius}))
     refuse(*problem);
   check_checkpoint_counters(s, config, plan);
 
   // The sampler state must be one that this configuration's sampler can take back.
   try {
-    measure::Sampler sampler(config.measure, plan.box_length);
+    measure::Sampler sampler(config.measure, plan.box_length, species_spec(config));
     sampler.restore(s.sampler);
   } catch (const std::invalid_argument& e) {
     refuse(std::string("sampler state: ") + quote(e.what()));

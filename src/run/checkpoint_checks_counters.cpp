@@ -16,11 +16,14 @@
 //   interval, so they sum to at most the counters' growth since the measurement began.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "core/errors.hpp"
 #include "run/checkpoint_checks.hpp"
+#include "run/mixture.hpp"
 #include "run/replica.hpp"
 #include "run/start_state.hpp"
 
@@ -36,9 +39,10 @@ bool finite_in(double x, double lo, double hi) {
   return std::isfinite(x) && x >= lo && x <= hi;
 }
 
-double kinetic(const std::vector<Vec3>& vel) {
+// (1/2) sum m v^2; `mass` by id, empty for unit masses (the engine's energies are in m v^2).
+double kinetic(const std::vector<Vec3>& vel, const std::vector<double>& mass = {}) {
   double s = 0;
-  for (const Vec3& v : vel) s += norm2(v);
+  for (size_t i = 0; i < vel.size(); ++i) s += (mass.empty() ? 1.0 : mass[i]) * norm2(vel[i]);
   return 0.5 * s;
 }
 
@@ -55,16 +59,26 @@ void check_checkpoint_counters(const ReplicaState& s, const Config& config, cons
   // Round-off of the running sums: one relative 2^-52 per addition, with a floor of 1e-6.
   const double ops = double(c.collisions) + double(c.kick_events) + n;
   const double tol = 1e-6 + ops * 0x1p-52;
-  const double e_now = kinetic(s.vel);
+  // A mixture's masses by id: the species its start dealt over the ids (run/start_state.hpp).
+  std::optional<StartState> s0;
+  if (config.system.initial.empty() || !config.species.empty())
+    s0 = start_state(config, plan, s.seed);
+  std::vector<double> mass;
+  double m_min = 1;
+  if (!config.species.empty() && s0 && s0->species.size() == s.vel.size()) {
+    const RunSpecies sp = run_species(config);
+    for (uint8_t k : s0->species) mass.push_back(sp.mass.at(k));
+    m_min = *std::min_element(sp.mass.begin(), sp.mass.end());
+  }
+  const double e_now = kinetic(s.vel, mass);
   const double e_max = (e_now + c.dissipated_energy) * (1 + tol) + 1e-300;
-  const double v_max = std::sqrt(2 * e_max);
+  const double v_max = std::sqrt(2 * e_max / m_min);  // the lightest grain holding it all
   const double t_max = 2 * e_max / (3 * n);
 
   if (!config.system.initial.empty()) {
     // E0 is that of a file the run read once; the bounds below need no E0.
   } else {
-    const StartState s0 = start_state(config, plan, s.seed);
-    const double e0 = kinetic(s0.vel);
+    const double e0 = kinetic(s0->vel, mass);
     const double balance = e0 + c.injected_energy - c.dissipated_energy;
     if (!(std::abs(e_now - balance) <= tol * (e0 + c.injected_energy + c.dissipated_energy)))
       refuse(
@@ -178,7 +192,10 @@ void check_checkpoint_counters(const ReplicaState& s, const Config& config, cons
                     "collisions of {:.9g})",
                     sum_coll, d_coll));
 
-  // The sampler saw the same data sets: its per-set time, T and N rows are the records'.
+  // The sampler saw the same data sets: its per-set time, T and N rows are the records'. (For
+  // a mixture the whole-gas sampler's T is that of the unweighted velocities, the record's the
+  // mass-weighted mixture T (docs/mixtures.md): there t and N are compared.)
+  const bool same_t_kind = config.species.empty();
   const auto& curves = s.sampler.curves;
   if (curves.size() >= 3) {
     if (curves[0].size() != s.sets.size())
@@ -191,7 +208,7 @@ void check_checkpoint_counters(const ReplicaState& s, const Config& config, cons
       const auto& nr = curves[2].size() > k ? curves[2][k] : tr;
       if (tr.size() != 1 || te.size() != 1 || nr.size() != 1 || !(nr[0] == n) ||
           !(r.time == 0 || tr[0] == r.time) ||
-          !(std::abs(te[0] - r.temperature) <= 1e-9 * r.temperature + 1e-300))
+          !(!same_t_kind || std::abs(te[0] - r.temperature) <= 1e-9 * r.temperature + 1e-300))
         refuse(fmt::format("the sampler's data set {} (t, T, N) is not the record's", k));
     }
   }

@@ -1,8 +1,11 @@
 // tests/cli/test_cli_species_files.cpp — `grangas run` of the mixture example with
 // output.snapshots writes the species into every trajectory file and final.h5: H5MD's species
 // enumeration with the config's names, diameters and masses, the counts of the config, the
-// extended-XYZ species column and the LAMMPS dump's types (docs/formats.md, "Species").
+// extended-XYZ species column and the LAMMPS dump's types (docs/formats.md, "Species"). A
+// mixture of spheres smaller than sigma = 1 is checked at sigma_ij when its checkpoint is
+// resumed and its frames analyzed (at sigma = 1 it was refused as overlapping).
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -67,6 +70,35 @@ TEST_F(CliSpeciesFiles, MixtureRunWritesItsSpeciesIntoEveryTrajectoryFile) {
     type2 += type == 2;
   }
   EXPECT_EQ(type2, 64);
+}
+
+TEST_F(CliSpeciesFiles, SpheresSmallerThanOneAreCheckedAtTheirOwnContactDistance) {
+  // sigma 0.5 and 0.7 at nu = 0.2: the number density is ~5x that of unit spheres, so many
+  // pairs sit closer than 1 (an overlap only if sigma_ij were taken as 1).
+  const fs::path cfg = dir_ / "small.toml", out = dir_ / "out";
+  std::ofstream(cfg) << "[system]\nn_particles = 400\nvolume_fraction = 0.2\nrestitution = 0.9\n"
+                        "[run]\nequilibration = 5\ndata_sets = 2\ndata_set_interval = 5\n"
+                        "[output]\nsnapshots = true\n"
+                        "[[species]]\nname = \"a\"\ndiameter = 0.5\nmass = 0.125\nfraction = 0.5\n"
+                        "[[species]]\nname = \"b\"\ndiameter = 0.7\nmass = 0.343\nfraction = 0.5\n";
+  Result r = run({"run", cfg.string(), "--out", out.string(), "-q"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const grangas::Snapshot s = grangas::H5mdReader(out / "final.h5").read(0);
+  double closest = 1e9;  // the premise: some pair is closer than 1
+  for (size_t i = 0; i < s.pos.size(); ++i)
+    for (size_t j = 0; j < i; ++j) {
+      double d2 = 0;
+      for (double d : {s.pos[i].x - s.pos[j].x, s.pos[i].y - s.pos[j].y, s.pos[i].z - s.pos[j].z}) {
+        d -= s.box_length * std::round(d / s.box_length);
+        d2 += d * d;
+      }
+      closest = std::min(closest, std::sqrt(d2));
+    }
+  ASSERT_LT(closest, 0.9);
+  r = run({"analyze", out.string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = run({"run", "--resume", out.string(), "-q", "--set", "run.data_sets=3"});
+  EXPECT_EQ(r.code, 0) << r.err;
 }
 
 }  // namespace
