@@ -15,8 +15,6 @@
 namespace grangas {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 const std::string kBinary =
     "[system]\nn_particles = 1001\nvolume_fraction = 0.1\nrestitution = 0.9\n"
     "[[species]]\nname = \"small\"\nfraction = 0.5\n"
@@ -32,7 +30,7 @@ TEST(ConfigSpecies, FractionsBecomeCountsSummingToN) {
   EXPECT_FALSE(c.species[0].fraction.has_value());
   // nu = sum N_s pi sigma_s^3 / (6 L^3) with the counts run.
   const double l = c.system.box_length;
-  EXPECT_NEAR((501 * 1.0 + 500 * 8.0) * kPi / (6 * l * l * l), 0.1, 1e-15);
+  EXPECT_NEAR((501 * 1.0 + 500 * 8.0) * std::numbers::pi / (6 * l * l * l), 0.1, 1e-15);
 }
 
 TEST(ConfigSpecies, CountsFixNAndTheWrittenFileParsesBackIdentically) {
@@ -40,7 +38,8 @@ TEST(ConfigSpecies, CountsFixNAndTheWrittenFileParsesBackIdentically) {
       "[system]\nbox_length = 20.0\n[[species]]\nname = \"a\"\ncount = 300\n"
       "[[species]]\nname = \"b\"\ndiameter = 1.5\ncount = 100\n");
   EXPECT_EQ(c.system.n_particles, 400);
-  EXPECT_NEAR(c.system.volume_fraction, (300 + 100 * 3.375) * kPi / (6 * 8000.0), 1e-16);
+  EXPECT_NEAR(c.system.volume_fraction, (300 + 100 * 3.375) * std::numbers::pi / (6 * 8000.0),
+              1e-16);
   for (const Config& x : {c, parse_config(kBinary)}) {
     const Config again = parse_config(to_toml(x));
     EXPECT_EQ(again, x);
