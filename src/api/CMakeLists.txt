@@ -24,7 +24,7 @@ set(GRANGAS_PUBLIC_HEADERS
   engine/particle.hpp engine/initial_state.hpp
   measure/fft_grid.hpp measure/fits.hpp measure/linear_solve.hpp measure/measure_params.hpp
   measure/pair_shells.hpp measure/result_set.hpp measure/sampler.hpp measure/sampler_state.hpp
-  measure/shell_transform.hpp measure/shells.hpp measure/sonine.hpp
+  measure/shell_transform.hpp measure/shells.hpp measure/sonine.hpp measure/species_sampling.hpp
   measure/speed_distribution.hpp measure/stats.hpp measure/tail_fit.hpp measure/thermal.hpp
   measure/velocity_correlation.hpp measure/cooling_observables.hpp
   run/run.hpp run/analyze.hpp run/equilibrate.hpp run/plan.hpp run/pool.hpp
