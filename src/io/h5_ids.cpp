@@ -52,26 +52,29 @@ void attr_strings(int64_t obj, const std::string& name, const std::vector<std::s
   ensure(H5Awrite(a.get(), type.get(), buf.data()), "write attribute " + name);
 }
 
-void write_fixed_i64(int64_t loc, const std::string& name, const std::vector<int64_t>& v) {
-  const hsize_t n = v.size();
+namespace {
+
+// A 1-d dataset of n values of `file_type`, written from `data` read as `mem_type`: the one
+// body of the three typed writers below.
+void write_fixed_1d(int64_t loc, const std::string& name, int64_t file_type, int64_t mem_type,
+                    std::size_t count, const void* data) {
+  const hsize_t n = count;
   Handle space(H5Screate_simple(1, &n, nullptr), Handle::Kind::Dataspace);
-  Handle ds(H5Dcreate2(loc, name.c_str(), H5T_STD_I64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                       H5P_DEFAULT),
-            Handle::Kind::Dataset);
+  Handle ds(
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      Handle::Kind::Dataset);
   ensure(ds.get(), "create dataset " + name);
-  ensure(H5Dwrite(ds.get(), H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-         "write " + name);
+  ensure(H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+
+}  // namespace
+
+void write_fixed_i64(int64_t loc, const std::string& name, const std::vector<int64_t>& v) {
+  write_fixed_1d(loc, name, H5T_STD_I64LE, H5T_NATIVE_INT64, v.size(), v.data());
 }
 
 void write_fixed_f64(int64_t loc, const std::string& name, const std::vector<double>& v) {
-  const hsize_t n = v.size();
-  Handle space(H5Screate_simple(1, &n, nullptr), Handle::Kind::Dataspace);
-  Handle ds(H5Dcreate2(loc, name.c_str(), H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                       H5P_DEFAULT),
-            Handle::Kind::Dataset);
-  ensure(ds.get(), "create dataset " + name);
-  ensure(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()),
-         "write " + name);
+  write_fixed_1d(loc, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.size(), v.data());
 }
 
 void write_fixed_enum(int64_t loc, const std::string& name, const std::vector<std::string>& names,
@@ -82,14 +85,8 @@ void write_fixed_enum(int64_t loc, const std::string& name, const std::vector<st
     const int32_t value = int32_t(k);
     ensure(H5Tenum_insert(type.get(), names[k].c_str(), &value), "name member " + names[k]);
   }
-  const hsize_t n = v.size();
-  Handle space(H5Screate_simple(1, &n, nullptr), Handle::Kind::Dataspace);
-  Handle ds(
-      H5Dcreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      Handle::Kind::Dataset);
-  ensure(ds.get(), "create dataset " + name);
   // The memory type is the file's (int32 little-endian members): no conversion.
-  ensure(H5Dwrite(ds.get(), type.get(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "write " + name);
+  write_fixed_1d(loc, name, type.get(), type.get(), v.size(), v.data());
 }
 
 // An extendable dataset of shape [0 x tail...] with chunks [chunk0 x chunk...].

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 
 #include "core/errors.hpp"
@@ -112,16 +113,25 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
           std::isfinite(t.momentum)))
       refuse("a data-set record is not finite");
 
-  // Particles: the shared check (finite, inside the box [0, L), no overlaps); the engine keeps
-  // pairs at >= sigma_ij (1 - 1e-9) (round-off of the contact times), 1e-6 is a margin. A
-  // mixture's pairs touch at sigma_ij = (sigma_i + sigma_j) / 2: the species of each particle
-  // are those its engine state holds (decoded once more below, where it must match).
-  std::vector<double> radius;
-  if (!config.species.empty() && !s.engine_state.empty()) {
+  // The engine state must decode and be the engine of these particles, bit for bit. It is
+  // decoded once, here, for a mixture's species too; what it finds is reported after the
+  // particle, counter and sampler checks, which name a damaged particle or counter first.
+  std::optional<std::string> engine_problem;
+  std::vector<double> radius;  // a mixture's radii by id (its engine state holds the species)
+  if (!s.engine_state.empty()) {
     Config rc = config;
     rc.run.seed = s.seed;
     try {
-      const Snapshot snap = Engine(engine_params(plan, rc), s.engine_state).snapshot();
+      const Engine eng(engine_params(plan, rc), s.engine_state);
+      const Snapshot snap = eng.snapshot();
+      bool same = eng.size() == plan.n && eng.time() == s.time && eng.kick_step() == s.kick_step &&
+                  eng.noise_strength() == s.strength && same_stats(eng.stats(), s.stats) &&
+                  snap.id.size() == s.pos.size();
+      for (uint32_t k = 0; same && k < snap.id.size(); ++k)
+        same = snap.id[k] < s.pos.size() &&
+               std::memcmp(&snap.pos[k], &s.pos[snap.id[k]], sizeof(Vec3)) == 0 &&
+               std::memcmp(&snap.vel[k], &s.vel[snap.id[k]], sizeof(Vec3)) == 0;
+      if (!same) engine_problem = "the engine state is not that of the stored particles";
       if (snap.has_species() && snap.id.size() == s.pos.size()) {
         radius.assign(s.pos.size(), 0.5);
         for (size_t k = 0; k < snap.id.size(); ++k)
@@ -129,9 +139,13 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
             radius[snap.id[k]] = 0.5 * snap.species_diameter[snap.species[k]];
       }
     } catch (const std::invalid_argument& e) {
-      refuse(quote(e.what()));
+      engine_problem = quote(e.what());
     }
   }
+
+  // Particles: the shared check (finite, inside the box [0, L), no overlaps); the engine keeps
+  // pairs at >= sigma_ij (1 - 1e-9) (round-off of the contact times), 1e-6 is a margin; a
+  // mixture's pairs touch at sigma_ij = (sigma_i + sigma_j) / 2.
   std::vector<Vec3> pos = s.pos;
   if (const auto problem = particle_problem(
           pos, s.vel, plan.box_length,
@@ -146,25 +160,7 @@ void check_checkpoint_meaning(const ReplicaState& s, const Config& config, const
   } catch (const std::invalid_argument& e) {
     refuse(std::string("sampler state: ") + quote(e.what()));
   }
-
-  // The engine state must decode and be the engine of these particles, bit for bit.
-  if (!s.engine_state.empty()) {
-    Config rc = config;
-    rc.run.seed = s.seed;
-    EngineParams ep = engine_params(plan, rc);
-    try {
-      const Engine eng(ep, s.engine_state);
-      const Snapshot snap = eng.snapshot();
-      bool same = eng.size() == plan.n && eng.time() == s.time && eng.kick_step() == s.kick_step &&
-                  eng.noise_strength() == s.strength && same_stats(eng.stats(), s.stats);
-      for (uint32_t k = 0; same && k < snap.id.size(); ++k)
-        same = std::memcmp(&snap.pos[k], &s.pos[snap.id[k]], sizeof(Vec3)) == 0 &&
-               std::memcmp(&snap.vel[k], &s.vel[snap.id[k]], sizeof(Vec3)) == 0;
-      if (!same) refuse("the engine state is not that of the stored particles");
-    } catch (const std::invalid_argument& e) {
-      refuse(quote(e.what()));
-    }
-  }
+  if (engine_problem) refuse(*engine_problem);
 }
 
 }  // namespace grangas
