@@ -16,6 +16,7 @@
 #include "python/bindings.hpp"
 #include "python/interrupt.hpp"
 #include "run/equilibrate.hpp"
+#include "run/mixture.hpp"
 #include "run/plan.hpp"
 #include "run/replica.hpp"
 #include "run/run.hpp"
@@ -130,7 +131,8 @@ void bind_simulation(py::module_& m) {
       .def_property_readonly("log", [](const Equilibration& q) { return q.log; });
   py::class_<measure::Sampler>(m, "Sampler")
       .def(py::init([](const std::string& toml_text, double box_length) {
-             return measure::Sampler(parse_config(toml_text).measure, box_length);
+             const Config c = parse_config(toml_text);
+             return measure::Sampler(c.measure, box_length, species_spec(c));
            }),
            py::arg("toml_text"), py::arg("box_length"))
       .def(

@@ -14,6 +14,7 @@
 #include "io/final_state.hpp"
 #include "io/trajectory_output.hpp"
 #include "run/cooling_state.hpp"
+#include "run/mixture.hpp"
 #include "run/replica_session.hpp"
 #include "run/start_state.hpp"
 #include "run/thermo.hpp"
@@ -79,7 +80,15 @@ ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedChec
     std::optional<StartState> start;
     if (!resume) start = start_state(config, plan, st.seed);
     if (!resume && !elastic) {
-      prog.t_start = temperature_of(start->vel);  // a cooling run from a file cools at once
+      // A cooling run from a file cools at once; a mixture's T weighs each grain by its mass.
+      Snapshot s0;
+      s0.vel = start->vel;
+      if (!start->species.empty()) {
+        s0.species = start->species;
+        s0.species_mass = run_species(config).mass;
+        s0.species_diameter = run_species(config).diameter;
+      }
+      prog.t_start = s0.has_species() ? mixture_temperature_of(s0) : temperature_of(s0.vel);
       st.pos = std::move(start->pos);
       st.vel = std::move(start->vel);
     } else {
@@ -92,7 +101,9 @@ ReplicaState run_cooling_replica(const ReplicaJob& job, std::optional<LoadedChec
         if (session.woken(el, std::min(per_particle(el), eq_work) / work, "elastic equilibration"))
           return st;
       el.state_by_id(st.pos, st.vel);
-      prog.t_start = temperature_of(st.vel);
+      // A mixture's T weighs each grain by its mass, as the engine's energies do.
+      const Snapshot snap = el.snapshot();
+      prog.t_start = snap.has_species() ? mixture_temperature_of(snap) : temperature_of(st.vel);
       job.log(fmt::format("elastic equilibration: {} collisions per particle", per_particle(el)));
       session.progress(eq_work / work, "elastic equilibration");
     }
