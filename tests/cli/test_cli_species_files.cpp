@@ -13,6 +13,7 @@
 
 #include "cli/cli_fixture.hpp"
 #include "io/h5md.hpp"
+#include "io/particle_check.hpp"
 
 namespace {
 
@@ -84,17 +85,8 @@ TEST_F(CliSpeciesFiles, SpheresSmallerThanOneAreCheckedAtTheirOwnContactDistance
   Result r = run({"run", cfg.string(), "--out", out.string(), "-q"});
   ASSERT_EQ(r.code, 0) << r.err;
   const grangas::Snapshot s = grangas::H5mdReader(out / "final.h5").read(0);
-  double closest = 1e9;  // the premise: some pair is closer than 1
-  for (size_t i = 0; i < s.pos.size(); ++i)
-    for (size_t j = 0; j < i; ++j) {
-      double d2 = 0;
-      for (double d : {s.pos[i].x - s.pos[j].x, s.pos[i].y - s.pos[j].y, s.pos[i].z - s.pos[j].z}) {
-        d -= s.box_length * std::round(d / s.box_length);
-        d2 += d * d;
-      }
-      closest = std::min(closest, std::sqrt(d2));
-    }
-  ASSERT_LT(closest, 0.9);
+  // The premise: some pair is closer than 0.9, an overlap if sigma_ij were taken as 1.
+  ASSERT_TRUE(grangas::find_overlap(s.pos, s.box_length, 0.9).has_value());
   r = run({"analyze", out.string()});
   EXPECT_EQ(r.code, 0) << r.err;
   r = run({"run", "--resume", out.string(), "-q", "--set", "run.data_sets=3"});

@@ -126,12 +126,13 @@ def test_save_and_load_resume_bit_for_bit(tmp_path):
     sim.equilibrate()
     sim.run(data_sets=1)
     sim.run(time=1.3)  # between data sets
+    t_saved = sim.time
     sim.save(tmp_path / "sim.ckpt")
     log = grangas.Logger(grangas.DataSets())
     sim.operations.append(log)
     sim.run(data_sets=2)
     back = grangas.Simulation.load(tmp_path / "sim.ckpt")
-    assert back.time == sim.data_set_time(0) + 1.3 * sim.tau or back.time < sim.time
+    assert back.time == t_saved
     assert back.data_sets == 1 and back.t_start == sim.t_start
     assert back.noise_strength == sim.noise_strength
     log2 = grangas.Logger(grangas.DataSets())

@@ -137,8 +137,8 @@ int fallocate64(int fd, int mode, off_t offset, off_t len) {
   return next(fd, mode, offset, len);
 }
 
-int fsync(int fd) {
-  static auto next = real<int (*)(int)>("fsync");
+// fsync and fdatasync: the write-back of a "PATTERN:fsync" disk's files fails.
+static int synced(int fd, int (*next)(int)) {
   if (disk().fsync_fails && on_disk(fd)) {
     errno = ENOSPC;
     return -1;
@@ -146,13 +146,14 @@ int fsync(int fd) {
   return next(fd);
 }
 
+int fsync(int fd) {
+  static auto next = real<int (*)(int)>("fsync");
+  return synced(fd, next);
+}
+
 int fdatasync(int fd) {
   static auto next = real<int (*)(int)>("fdatasync");
-  if (disk().fsync_fails && on_disk(fd)) {
-    errno = ENOSPC;
-    return -1;
-  }
-  return next(fd);
+  return synced(fd, next);
 }
 
 int close(int fd) {
